@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.20)
+project(homap VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(HOMAP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(HOMAP_BUILD_BENCH "Build the benchmarks" ON)
+option(HOMAP_BUILD_PYTHON "Build the pybind11 extension" ON)
+option(HOMAP_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(HOMAP_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Third-party packages, all from Debian (scripts/install-deps.sh).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsShiftSolver.h REQUIRED)
+
+add_library(homap_cholmod INTERFACE)
+target_include_directories(homap_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(homap_cholmod INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+
+# One static library per pipeline stage: src/<stage>/ implements include/homap/<stage>.h.
+function(homap_stage NAME)
+  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${NAME}/*.cpp)
+  if(NOT _src)  # a stage still without sources (only during development)
+    add_library(homap_${NAME} INTERFACE)
+    target_include_directories(homap_${NAME} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(homap_${NAME} INTERFACE Eigen3::Eigen ${ARG_DEPS})
+    return()
+  endif()
+  add_library(homap_${NAME} STATIC ${_src})
+  target_include_directories(homap_${NAME} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(homap_${NAME} PUBLIC Eigen3::Eigen ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+endfunction()
+
+homap_stage(surface)                                                        # immutable halfedge surface
+homap_stage(io        DEPS homap_surface PRIVATE_DEPS OpenMeshCore)         # OBJ/OFF/PLY, loop files
+homap_stage(generate  DEPS homap_surface PRIVATE_DEPS OpenMeshCore OpenMeshTools) # procedural surfaces
+homap_stage(operators DEPS homap_surface homap_cholmod)                     # cotan Laplacian, mass, Cholesky
+homap_stage(homology  DEPS homap_surface)                                   # tree-cotree basis, intersection form
+homap_stage(harmonic  DEPS homap_homology homap_operators)                  # harmonic cohomology basis, potentials
+homap_stage(matching)                                                       # exact symplectic matching solver
+homap_stage(maps      DEPS homap_harmonic homap_operators PRIVATE_DEPS embree) # input maps, transport
+homap_stage(infer     DEPS homap_maps homap_matching homap_io nlohmann_json::nlohmann_json)
+homap_stage(report    DEPS homap_infer nlohmann_json::nlohmann_json)        # HTML report, exports
+
+add_library(homap INTERFACE)
+target_link_libraries(homap INTERFACE homap_surface homap_io homap_generate homap_operators homap_homology
+                      homap_harmonic homap_matching homap_maps homap_infer homap_report)
+
+# The command-line tool: cli/main.cpp dispatches to one file per subcommand.
+file(GLOB HOMAP_CLI_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(homap_cli ${HOMAP_CLI_SRC})
+set_target_properties(homap_cli PROPERTIES OUTPUT_NAME homap)
+target_link_libraries(homap_cli PRIVATE homap CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+
+if(HOMAP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HOMAP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(HOMAP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

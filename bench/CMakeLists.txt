@@ -1,0 +1,10 @@
+find_package(benchmark REQUIRED)
+get_filename_component(HOMAP_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+# bench/<name>.cpp -> executable bench_<name>
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(_b ${_benches})
+  get_filename_component(_n ${_b} NAME_WE)
+  add_executable(bench_${_n} ${_b})
+  target_link_libraries(bench_${_n} PRIVATE homap benchmark::benchmark nlohmann_json::nlohmann_json)
+  target_compile_definitions(bench_${_n} PRIVATE HOMAP_SHARED_DATA="${HOMAP_SHARED_DATA}")
+endforeach()

@@ -1,0 +1,29 @@
+#pragma once
+// Subcommand registry: each cli/<name>.cpp registers one subcommand with a static Registration.
+// Exit codes: 0 success, 2 bad usage or bad input (homap::InputError), 3 internal failure.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace homap::cli {
+
+struct Command {
+  std::string name;
+  std::string description;
+  /// Adds options to `sub` and returns the action that runs after parsing (returns the exit code).
+  std::function<std::function<int()>(CLI::App& sub)> setup;
+};
+
+std::vector<Command>& registry();
+
+struct Registration {
+  explicit Registration(Command c) { registry().push_back(std::move(c)); }
+};
+
+/// Progress and log lines go to stderr; `quiet` silences info, `verbose` enables debug lines.
+struct Log {
+  static inline int level = 1;  // 0 quiet, 1 info, 2 verbose
+};
+
+}  // namespace homap::cli

@@ -1,0 +1,53 @@
+#pragma once
+// Exact symplectic matching (Sec. 5.6): the integer cohomology map M̄ minimizing
+//   Σ_j (m_j − c_j)ᵀ G (m_j − c_j)   subject to   M̄ Ω_A M̄ᵀ = Ω_B,
+// solved to proven optimality by homap's own branch and bound (no external MIQCP solver).
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace homap {
+
+using MatrixXi = Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic>;
+
+struct MatchingProblem {
+  Eigen::MatrixXd gram;    ///< G: n x n symmetric positive definite (n = 2g)
+  Eigen::MatrixXd target;  ///< C: n x n real target; column j is the target of column m_j
+  MatrixXi omega_a;        ///< Ω_A: antisymmetric, unimodular
+  MatrixXi omega_b;        ///< Ω_B: antisymmetric, unimodular
+};
+
+struct MatchingOptions {
+  double time_limit = 60.0;      ///< seconds; on expiry the best-so-far matrix and a certified bound return
+  bool runner_up = true;         ///< also find the best feasible matrix different from the optimum
+  double runner_up_gap = 4.0;    ///< search the runner-up only up to best + gap·s, s = det(G)^{1/n}
+  /// Called now and then during long solves (elapsed seconds, best objective, lower bound, nodes).
+  std::function<void(double, double, double, long long)> progress;
+};
+
+enum class MatchingStatus { Optimal, TimeLimit };
+std::string to_string(MatchingStatus status);  // "optimal" | "time_limit"
+
+struct MatchingResult {
+  MatrixXi cohomology_map;  ///< M̄ (verified: integer, M̄ Ω_A M̄ᵀ = Ω_B, det ±1)
+  MatrixXi homology_map;    ///< M = M̄^{-T}, so that Mᵀ Ω_B M = Ω_A
+  double objective = 0;     ///< exactly Σ_j (m_j − c_j)ᵀ G (m_j − c_j)
+  double lower_bound = 0;   ///< certified: no feasible M̄ has a smaller objective
+  MatchingStatus status = MatchingStatus::Optimal;
+  long long nodes = 0;
+  std::optional<MatrixXi> runner_up;      ///< best feasible M̄ ≠ optimum, if found within the gap
+  double runner_up_objective = 0;         ///< its objective, or the certified bound best + gap·s if none
+  double seconds = 0;
+};
+
+/// Throws InputError for shape mismatches, non-SPD G, non-finite C, or Ω that is not antisymmetric and
+/// unimodular; never returns an unverified matrix. Deterministic for the same input.
+MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const MatchingOptions& options = {});
+
+/// The objective Σ_j (m_j − c_j)ᵀ G (m_j − c_j) of any matrix.
+double matching_objective(const MatchingProblem& problem, const MatrixXi& cohomology_map);
+/// True iff M̄ Ω_A M̄ᵀ == Ω_B exactly.
+bool is_symplectic(const MatrixXi& cohomology_map, const MatrixXi& omega_a, const MatrixXi& omega_b);
+
+}  // namespace homap

@@ -1,0 +1,41 @@
+#pragma once
+// Discrete exterior calculus operators on a Surface and the sparse Cholesky backend (CHOLMOD).
+// Conventions: the cotan Laplacian is positive semi-definite (L = d0ᵀ ⋆1 d0), as in geometry-central.
+#include <Eigen/Sparse>
+#include <memory>
+
+#include "homap/surface.h"
+
+namespace homap {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+/// d0: |E| x |V|, (d0 φ)_e = φ(E(e,1)) - φ(E(e,0)).
+SparseMatrix exterior_derivative0(const Surface& s);
+/// d1: |F| x |E|, (d1 α)_f = sum of α over the face's three halfedges (with edge signs).
+SparseMatrix exterior_derivative1(const Surface& s);
+/// Diagonal of the cotan Hodge star on 1-forms: w_e = (cot α_e + cot β_e) / 2 (cotangents clamped for
+/// near-degenerate triangles so the weights stay finite).
+Eigen::VectorXd cotan_edge_weights(const Surface& s);
+/// Cotan Laplacian d0ᵀ diag(w) d0 (|V| x |V|, positive semi-definite, constants in its kernel).
+SparseMatrix cotan_laplacian(const Surface& s);
+/// Lumped (barycentric) vertex areas.
+Eigen::VectorXd lumped_mass(const Surface& s);
+
+/// Sparse symmetric positive-definite solver (CHOLMOD supernodal LLᵀ). Factor once, solve many right-hand
+/// sides. Throws NumericalError if the matrix is not positive definite.
+class PositiveDefiniteSolver {
+ public:
+  explicit PositiveDefiniteSolver(const SparseMatrix& A);
+  ~PositiveDefiniteSolver();
+  PositiveDefiniteSolver(const PositiveDefiniteSolver&) = delete;
+  PositiveDefiniteSolver& operator=(const PositiveDefiniteSolver&) = delete;
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) const;
+  Index size() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace homap

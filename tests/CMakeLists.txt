@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tests/<stage>/*.cpp -> executable test_<stage>; tests that need ../shared/data skip when it is absent.
+get_filename_component(HOMAP_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+function(homap_test NAME)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${NAME}/*.cpp)
+  if(NOT _src)
+    return()
+  endif()
+  add_executable(test_${NAME} ${_src})
+  target_include_directories(test_${NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(test_${NAME} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${NAME} PRIVATE
+    HOMAP_SHARED_DATA="${HOMAP_SHARED_DATA}"
+    HOMAP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    HOMAP_CLI_PATH="$<TARGET_FILE:homap_cli>")
+  gtest_discover_tests(test_${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${NAME})
+endfunction()
+
+homap_test(surface   homap_surface)
+homap_test(io        homap_io homap_generate)
+homap_test(generate  homap_generate homap_homology)
+homap_test(operators homap_operators homap_io homap_generate)
+homap_test(homology  homap_homology homap_io homap_generate)
+homap_test(harmonic  homap_harmonic homap_io homap_generate)
+homap_test(matching  homap_matching)
+homap_test(maps      homap_maps homap_io homap_generate)
+homap_test(infer     homap_infer homap_generate nlohmann_json::nlohmann_json)
+homap_test(report    homap_report homap_generate nlohmann_json::nlohmann_json)
+homap_test(cli       nlohmann_json::nlohmann_json homap_io)
