@@ -57,6 +57,7 @@ homap_stage(generate  DEPS homap_surface PRIVATE_DEPS OpenMeshCore OpenMeshTools
 homap_stage(operators DEPS homap_surface homap_cholmod)                     # cotan Laplacian, mass, Cholesky
 homap_stage(homology  DEPS homap_surface)                                   # tree-cotree basis, intersection form
 homap_stage(harmonic  DEPS homap_homology homap_operators)                  # harmonic cohomology basis, potentials
+homap_stage(paths     DEPS homap_homology PRIVATE_DEPS fmt::fmt)            # homology-constrained shortest loops, transfer
 homap_stage(matching)                                                       # exact symplectic matching solver
 homap_stage(maps      DEPS homap_harmonic homap_operators PRIVATE_DEPS embree) # input maps, transport
 homap_stage(infer     DEPS homap_maps homap_matching homap_io nlohmann_json::nlohmann_json)
@@ -64,7 +65,7 @@ homap_stage(report    DEPS homap_infer nlohmann_json::nlohmann_json)        # HT
 
 add_library(homap INTERFACE)
 target_link_libraries(homap INTERFACE homap_surface homap_io homap_generate homap_operators homap_homology
-                      homap_harmonic homap_matching homap_maps homap_infer homap_report)
+                      homap_harmonic homap_matching homap_maps homap_infer homap_report homap_paths)
 
 # The command-line tool: cli/main.cpp dispatches to one file per subcommand.
 file(GLOB HOMAP_CLI_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
