@@ -13,17 +13,26 @@ namespace homap {
 struct MeshArrays {
   MatrixX3d V;
   MatrixX3i F;
+  /// File line (1-based) of the polygon each triangle of F came from; empty for binary files.
+  std::vector<int> face_line;
 };
 
 /// Reads OBJ, OFF or PLY (ASCII or binary), chosen by extension. Polygons are fan-triangulated without
-/// renumbering vertices. Throws InputError "<file>:<line>: ..." on malformed or truncated files.
+/// renumbering vertices: polygon (p0, p1, ..., pk) gives triangles (p0, pj, pj+1). Throws InputError
+/// "<file>:<line>: ..." (binary PLY: "<file>: byte N: ...") on malformed, truncated or empty files, bad
+/// indices and non-finite coordinates. OBJ: `v`, `f` with `v`, `v/vt`, `v/vt/vn`, `v//vn` and negative
+/// (relative) indices; other statements are ignored. OFF: [ST][C][N]OFF headers, '#' comments, extra
+/// per-vertex values ignored. PLY: ascii / binary_little_endian / binary_big_endian; vertex x y z of any
+/// scalar type, face vertex_indices (or vertex_index) list of any type; other properties and elements skipped.
 MeshArrays read_mesh_arrays(const std::string& path);
 
 /// read_mesh_arrays + Surface validation (errors are prefixed with the file name).
 Surface read_surface(const std::string& path);
 
-/// Writes OBJ, OFF or PLY (binary little-endian) by extension, atomically.
-void write_mesh(const std::string& path, const MatrixX3d& V, const MatrixX3i& F);
+/// Writes OBJ, OFF or PLY by extension, atomically. ASCII coordinates use the shortest representation that
+/// reads back to the same double (so every format round-trips exactly). PLY is binary little-endian
+/// (double coordinates, int32 indices) unless `binary_ply` is false.
+void write_mesh(const std::string& path, const MatrixX3d& V, const MatrixX3i& F, bool binary_ply = true);
 
 /// Writes a file atomically: `write` fills a temporary file next to `path`, which is then renamed onto it.
 /// On any exception the temporary is removed and `path` is untouched.

@@ -98,6 +98,28 @@ Surface::Surface(MatrixX3d V, MatrixX3i F, std::string source)
       if (first_boundary < 0) first_boundary = h;
     }
   }
+  // Non-manifold vertices: the corners at a vertex, joined across its incident edges, must form one fan.
+  // Checked before boundary and orientation, which both presume a manifold vertex. Needs no orientation.
+  {
+    UnionFind corners(nh);  // corner h = the corner of face(h) at tail(h)
+    for (Index h = 0; h < nh; ++h) {
+      const Index g = opposite_[h] >= 0 ? opposite_[h] : same_direction[h];
+      if (g < 0) continue;
+      const bool reversed = opposite_[h] >= 0;  // g runs head(h) -> tail(h)
+      corners.unite(h, reversed ? next(g) : g);           // corners at tail(h)
+      corners.unite(next(h), reversed ? g : next(g));     // corners at head(h)
+    }
+    for (Index v = 0; v < n; ++v) {
+      Index fans = 0;
+      for (Index i = out.offset[v]; i < out.offset[v + 1]; ++i)
+        fans += corners.find(out.halfedges[i]) == out.halfedges[i];
+      if (fans > 1)
+        throw InputError(where + "vertex " + std::to_string(v) + " is non-manifold: its " +
+                         std::to_string(out.offset[v + 1] - out.offset[v]) + " faces form " + std::to_string(fans) +
+                         " fans (the surface touches itself there)");
+    }
+  }
+
   if (boundary_halfedges > 0) {
     // Boundary loops = connected components of the boundary edge graph.
     UnionFind uf(n);
@@ -170,21 +192,8 @@ Surface::Surface(MatrixX3d V, MatrixX3i F, std::string source)
     }
   }
 
-  // Non-manifold vertices: the fan reached by rotation must contain every face at the vertex.
   halfedge_of_vertex_.assign(n, -1);
-  for (Index v = 0; v < n; ++v) {
-    const Index h0 = out.halfedges[out.offset[v]];
-    halfedge_of_vertex_[v] = h0;
-    Index fan = 0, h = h0;
-    do {
-      ++fan;
-      h = next_around(h);
-    } while (h != h0 && fan <= out.offset[v + 1] - out.offset[v]);
-    if (fan != out.offset[v + 1] - out.offset[v])
-      throw InputError(where + "vertex " + std::to_string(v) + " is non-manifold: its " +
-                       std::to_string(out.offset[v + 1] - out.offset[v]) +
-                       " faces form more than one fan (the surface touches itself there)");
-  }
+  for (Index v = 0; v < n; ++v) halfedge_of_vertex_[v] = out.halfedges[out.offset[v]];
 
   // Edges, in order of first appearance, oriented from the lower to the higher vertex index.
   edge_of_halfedge_.assign(nh, -1);

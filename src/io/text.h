@@ -1,0 +1,95 @@
+#pragma once
+// Internal helpers for the hand-written mesh readers: whole-file buffers, line cursors, token parsing and
+// errors of the form "<file>:<line>: <what>". Hand-written because errors must name lines.
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "homap/error.h"
+
+namespace homap::io_detail {
+
+/// The whole file in memory (one read; the parsers then work on string_views).
+std::string read_file_contents(const std::string& path);
+
+[[noreturn]] inline void fail(const std::string& file, long line, const std::string& what) {
+  throw InputError(file + ":" + std::to_string(line) + ": " + what);
+}
+
+inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+/// Iterates the lines of a buffer, counting them from 1; strips a trailing '\r'.
+class LineCursor {
+ public:
+  /// Starts at byte `start`, which is the beginning of line `lines_before + 1`.
+  explicit LineCursor(std::string_view text, size_t start = 0, long lines_before = 0)
+      : text_(text), pos_(start), line_number_(lines_before) {}
+  bool next(std::string_view& line) {
+    if (pos_ >= text_.size()) return false;
+    const size_t end = text_.find('\n', pos_);
+    const size_t stop = end == std::string_view::npos ? text_.size() : end;
+    line = text_.substr(pos_, stop - pos_);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    pos_ = end == std::string_view::npos ? text_.size() : end + 1;
+    ++line_number_;
+    return true;
+  }
+  long line_number() const { return line_number_; }
+  size_t position() const { return pos_; }
+
+ private:
+  std::string_view text_;
+  size_t pos_;
+  long line_number_;
+};
+
+/// Splits a line into whitespace-separated tokens on demand.
+class Tokens {
+ public:
+  explicit Tokens(std::string_view line) : line_(line) {}
+  bool next(std::string_view& token) {
+    while (pos_ < line_.size() && is_space(line_[pos_])) ++pos_;
+    if (pos_ >= line_.size()) return false;
+    const size_t start = pos_;
+    while (pos_ < line_.size() && !is_space(line_[pos_])) ++pos_;
+    token = line_.substr(start, pos_ - start);
+    return true;
+  }
+
+ private:
+  std::string_view line_;
+  size_t pos_ = 0;
+};
+
+/// Whole-token number parsing; false when the token is not exactly one number.
+inline bool parse_double(std::string_view token, double& value) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (ec == std::errc::result_out_of_range) {  // overflow/underflow: keep the sign, report as non-finite later
+    value = (token.front() == '-' ? -1 : 1) * HUGE_VAL;
+    return ptr == token.data() + token.size();
+  }
+  return ec == std::errc() && ptr == token.data() + token.size();
+}
+
+inline bool parse_integer(std::string_view token, long long& value) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  return ec == std::errc() && ptr == token.data() + token.size();
+}
+
+inline std::string quoted(std::string_view token) {
+  constexpr size_t max = 40;
+  std::string out(1, '\'');
+  out.append(token.substr(0, max));
+  out.append(token.size() > max ? "...'" : "'");
+  return out;
+}
+
+inline bool all_finite(const double* xyz) {
+  return std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
+}
+
+}  // namespace homap::io_detail
