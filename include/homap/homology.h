@@ -28,7 +28,10 @@ struct TreeCotreeOptions {
 
 /// Tree-cotree basis: shortest-path (Dijkstra, edge length) tree from the root, dual spanning tree chosen as a
 /// maximum spanning tree of the dual graph weighted by the loop length each primal edge would close, and one
-/// loop root -> u -> v -> root per remaining edge. Throws InputError for a root out of range.
+/// loop root -> u -> v -> root per remaining edge u -> v (oriented low -> high index), sorted by length.
+/// Every loop starts at the root; the two tree paths may share a prefix, which the loop then traverses out and
+/// back, so a loop (and its loop_vertices) can repeat vertices and edges. Throws InputError for a root out of
+/// range. O(n log n).
 HomologyBasis tree_cotree_basis(const Surface& s, const TreeCotreeOptions& options = {});
 
 /// Checks 2g user loops (closed vertex sequences, first vertex not repeated) and computes Ω. Throws InputError
@@ -51,11 +54,14 @@ Eigen::VectorXi poincare_dual(const Surface& s, const Loop& loop);
 MatrixXi intersection_form(const Surface& s, const std::vector<Loop>& loops);
 /// Integer coordinates h of a closed loop's class in the basis: [c] = Σ_i h_i [a_i]. Computed from
 /// intersection numbers: h = Ω⁻¹ (ω(a_k, c))_k.
+/// Basis change: if C holds the coordinates of loops b_j in the basis a (column j = coordinates of b_j), then
+/// Ω_b = Cᵀ Ω_a C.
 Eigen::VectorXi homology_coordinates(const Surface& s, const HomologyBasis& basis, const Loop& c);
 
 /// Exact inverse of a unimodular integer matrix (throws InputError when |det| != 1).
 MatrixXi unimodular_inverse(const MatrixXi& A);
-/// Exact determinant of a small integer matrix (fraction-free Bareiss elimination, 64-bit).
+/// Exact determinant of a small integer matrix (fraction-free Bareiss elimination with 128-bit intermediates;
+/// throws NumericalError instead of overflowing).
 long long integer_determinant(const MatrixXi& A);
 
 }  // namespace homap
