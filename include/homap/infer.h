@@ -46,6 +46,8 @@ struct InferResult {
   FormMetric metric = FormMetric::EdgeSum;
   HomologyBasis basis_a, basis_b;
   HarmonicBasis harmonic_a, harmonic_b;
+  Eigen::MatrixXcd potentials_a;      ///< periodic potentials z_j = exp(2πiφ_j) of A's forms (|V_A| x 2g)
+  Eigen::MatrixXcd potentials_b;      ///< f(z_j): the potentials transported onto B (|V_B| x 2g)
   Eigen::MatrixXd transported_forms;  ///< f(B_A): |E_B| x 2g decoded images of A's harmonic forms
   Eigen::MatrixXd period_matrix;      ///< ∮_{b_i} f(a_j) (2g x 2g): Eq. (16) before rounding
   MatchingProblem problem;            ///< G and C (C = unconstrained real least-squares cohomology map)

@@ -99,7 +99,9 @@ InferResult infer_homology_map(const Surface& a, const Surface& b, const InputMa
   report("harmonic", r.timings.harmonic);
 
   t0 = Clock::now();
-  r.transported_forms = transport_forms(a, b, r.harmonic_a.forms, map, r.map_stats);
+  r.potentials_a = periodic_potentials(a, r.harmonic_a.forms);
+  r.potentials_b = map.transport(r.potentials_a, r.map_stats);
+  r.transported_forms = decode_forms(b, r.potentials_b);
   r.period_matrix = loop_integrals(b, r.basis_b.loops, r.transported_forms);
   r.timings.transport = seconds_since(t0);
   report("transport", r.timings.transport);

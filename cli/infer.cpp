@@ -1,0 +1,232 @@
+// homap infer A_MESH B_MESH <exactly one map source> [options] -o result.json
+#include <chrono>
+#include <cstdio>
+#include <fmt/format.h>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "homap/error.h"
+#include "homap/infer.h"
+#include "homap/io.h"
+#include "homap/maps.h"
+#include "homap/paths.h"
+#include "homap/report.h"
+
+namespace homap::cli {
+namespace {
+
+struct InferArgs {
+  std::string mesh_a, mesh_b, output, report;
+  std::string vtpm, v2v, samples, softmap, fmap, landmark_pairs;
+  std::vector<std::string> landmarks, fmap_bases, align_landmarks;
+  int fmap_eigen = 0;
+  bool project = false, fmap_transposed = false, softmap_transposed = false, align_scale = false;
+  Index root_a = -1, root_b = -1;
+  std::string loops_a, loops_b;
+  std::string objective = "alignment", metric = "edges";
+  double time_limit = 60, smoothness = 1e-3;
+  bool quiet = false, verbose = false;
+};
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string format_matrix(const MatrixXi& m, const std::string& indent) {
+  std::string out;
+  for (Index i = 0; i < m.rows(); ++i) {
+    out += indent + "[";
+    for (Index j = 0; j < m.cols(); ++j) out += fmt::format("{:>3}", m(i, j)) + (j + 1 < m.cols() ? " " : "");
+    out += "]\n";
+  }
+  return out;
+}
+
+std::unique_ptr<InputMap> make_map(const InferArgs& o, const Surface& a, const Surface& b) {
+  TransportOptions transport;
+  transport.smoothness_weight = o.smoothness;
+  const int sources = !o.vtpm.empty() + !o.v2v.empty() + !o.landmarks.empty() + !o.landmark_pairs.empty() +
+                      !o.samples.empty() + !o.fmap.empty() + !o.softmap.empty() + o.project;
+  if (sources != 1)
+    throw InputError(fmt::format("exactly one map source is needed (--vtpm, --v2v, --landmarks, --landmark-pairs, "
+                                 "--samples, --fmap, --softmap or --project); {} given",
+                                 sources));
+  if (!o.fmap.empty() && o.fmap_bases.empty() && o.fmap_eigen <= 0)
+    throw InputError("--fmap needs --fmap-bases PHI_A PHI_B or --fmap-eigen K");
+  if (!o.fmap.empty() && !o.fmap_bases.empty() && o.fmap_eigen > 0)
+    throw InputError("--fmap takes either --fmap-bases or --fmap-eigen, not both");
+  if (!o.align_landmarks.empty() && !o.project) throw InputError("--align-landmarks goes with --project");
+  if (!o.vtpm.empty()) return vtpm_map(a, b, o.vtpm, transport);
+  if (!o.v2v.empty()) return v2v_map(a, b, o.v2v, transport);
+  if (!o.landmarks.empty()) return landmark_map(a, b, o.landmarks[0], o.landmarks[1], transport);
+  if (!o.landmark_pairs.empty()) return landmark_map(a, b, o.landmark_pairs, transport);
+  if (!o.samples.empty()) return samples_map(a, b, o.samples, transport);
+  if (!o.softmap.empty()) {
+    SoftMapOptions options;
+    options.transposed = o.softmap_transposed;
+    options.transport = transport;
+    return soft_map(a, b, o.softmap, options);
+  }
+  if (!o.fmap.empty()) {
+    FunctionalMapOptions options;
+    options.transposed = o.fmap_transposed;
+    options.transport = transport;
+    if (o.fmap_eigen > 0) {
+      const Eigen::MatrixXd C = read_dense_matrix(o.fmap);
+      if (C.rows() != o.fmap_eigen || C.cols() != o.fmap_eigen)
+        throw InputError(fmt::format("{}: C is {} x {}, but --fmap-eigen {} needs a {} x {} matrix", o.fmap, C.rows(),
+                                     C.cols(), o.fmap_eigen, o.fmap_eigen, o.fmap_eigen));
+      return functional_map(a, b, o.fmap, "", "", options);
+    }
+    return functional_map(a, b, o.fmap, o.fmap_bases[0], o.fmap_bases[1], options);
+  }
+  ProjectionOptions options;
+  options.transport = transport;
+  options.with_scale = o.align_scale;
+  if (!o.align_landmarks.empty()) options.align_with = read_landmarks(o.align_landmarks[0], o.align_landmarks[1], a, b);
+  return projection_map(a, b, options);
+}
+
+int run_infer(const InferArgs& o) {
+  const int level = o.quiet ? 0 : (o.verbose ? 2 : 1);
+  auto log = [&](int min_level, const std::string& line) {
+    if (level >= min_level) std::cerr << line << std::endl;
+  };
+  const auto t_start = std::chrono::steady_clock::now();
+  const Surface a = read_surface(o.mesh_a);
+  const Surface b = read_surface(o.mesh_b);
+  const double t_load = since(t_start);
+  log(1, fmt::format("[load]      {:.3f} s  A: {} V, {} F, genus {};  B: {} V, {} F, genus {}", t_load,
+                     a.num_vertices(), a.num_faces(), a.genus(), b.num_vertices(), b.num_faces(), b.genus()));
+  if (a.genus() != b.genus())
+    throw InputError(fmt::format("genus mismatch: A ({}) has genus {}, B ({}) has genus {}", o.mesh_a, a.genus(),
+                                 o.mesh_b, b.genus()));
+
+  InferOptions options;
+  options.basis_a.root = o.root_a;
+  options.basis_b.root = o.root_b;
+  if (!o.loops_a.empty()) options.loops_a = read_vertex_loops(o.loops_a);
+  if (!o.loops_b.empty()) options.loops_b = read_vertex_loops(o.loops_b);
+  options.objective = parse_objective(o.objective);
+  options.metric = parse_form_metric(o.metric);
+  options.matching.time_limit = o.time_limit;
+  double last_progress = 0;
+  options.matching.progress = [&](double elapsed, double best, double bound, long long nodes) {
+    if (level >= 1 && elapsed - last_progress >= 1.0) {
+      last_progress = elapsed;
+      std::cerr << fmt::format("[solve]     {:.1f} s  best {:.6g}  bound {:.6g}  nodes {}", elapsed, best, bound,
+                               nodes)
+                << std::endl;
+    }
+  };
+  options.on_stage = [&](const std::string& stage, double seconds) {
+    log(1, fmt::format("[{}]{:>{}}{:.3f} s", stage, "", 10 - int(stage.size()), seconds));
+  };
+
+  auto t0 = std::chrono::steady_clock::now();
+  const auto map = make_map(o, a, b);
+  const double t_map = since(t0);
+  log(2, fmt::format("[map]       {:.3f} s  (reading and factorizing)", t_map));
+
+  InferResult r = infer_homology_map(a, b, *map, options);
+  r.timings.load = t_load + t_map;
+  r.timings.transport += t_map;
+  r.timings.total = since(t_start);
+  log(1, fmt::format("[result]    status {}, objective {:.6g}, lower bound {:.6g}, nodes {}",
+                     to_string(r.matching.status), r.matching.objective, r.matching.lower_bound, r.matching.nodes));
+  if (r.matching.runner_up)
+    log(1, fmt::format("            runner-up objective {:.6g} ({:.3g}x the optimum)", r.matching.runner_up_objective,
+                       r.matching.runner_up_objective / std::max(r.matching.objective, 1e-300)));
+  log(2, fmt::format("            map: {} samples, {} clamped, {} filled, {} near zero", r.map_stats.samples,
+                     r.map_stats.clamped, r.map_stats.filled, r.map_stats.near_zero));
+
+  const std::string json = result_json(r, a, b);
+  write_atomically(o.output, [&](std::ostream& out) { out << json; });
+  if (!o.report.empty()) {
+    ReportInputs report;
+    report.a = &a;
+    report.b = &b;
+    report.result = nlohmann::json::parse(json);
+    report.result_source = o.output;
+    const auto turns = [](const Eigen::MatrixXcd& z) {
+      Eigen::MatrixXd t(z.rows(), z.cols());
+      for (Index i = 0; i < z.rows(); ++i)
+        for (Index j = 0; j < z.cols(); ++j)
+          t(i, j) = std::abs(z(i, j)) > 0 ? std::arg(z(i, j)) / (2 * M_PI) : std::nan("");
+      return t;
+    };
+    report.potentials_a = turns(r.potentials_a);
+    report.potentials_b = turns(r.potentials_b);
+    try {
+      for (Index j = 0; j < 2 * r.genus; ++j) {
+        const Loop image = shortest_loop_in_class(b, r.basis_b, r.matching.homology_map.col(j));
+        report.image_cycles_b.push_back(loop_vertices(b, image));
+      }
+    } catch (const NumericalError& e) {
+      report.image_cycles_b.clear();
+      log(1, std::string("[report]    image cycles unavailable (") + e.what() + "); showing B's basis instead");
+    }
+    write_report_html(o.report, report);
+    log(1, "[report]    " + o.report);
+  }
+  std::cout << "homology map M (A's basis -> B's basis), status " << to_string(r.matching.status) << ":\n"
+            << format_matrix(r.matching.homology_map, "  ") << "result: " << o.output << "\n";
+  if (!o.report.empty()) std::cout << "report: " << o.report << "\n";
+  return 0;
+}
+
+const Registration registration{Command{
+    "infer", "Infer the homology map A -> B from an input map; writes result.json (docs/result-format.md)",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto o = std::make_shared<InferArgs>();
+      sub.add_option("A_MESH", o->mesh_a, "source surface A (OBJ/OFF/PLY)")->required()->check(CLI::ExistingFile);
+      sub.add_option("B_MESH", o->mesh_b, "target surface B (OBJ/OFF/PLY)")->required()->check(CLI::ExistingFile);
+      sub.add_option("-o,--output", o->output, "result JSON")->required();
+      auto* g = sub.add_option_group("map source", "exactly one");
+      g->add_option("--vtpm", o->vtpm, "vertex-to-point map A -> B (.vtpm)")->check(CLI::ExistingFile);
+      g->add_option("--v2v", o->v2v, "vertex-to-vertex map: one B vertex (or -1) per line per A vertex")
+          ->check(CLI::ExistingFile);
+      g->add_option("--landmarks", o->landmarks, "paired landmark files on A and B (.pinned or .vts)")
+          ->expected(2)
+          ->check(CLI::ExistingFile);
+      g->add_option("--landmark-pairs", o->landmark_pairs, "one file of 'vertex_A vertex_B' lines")
+          ->check(CLI::ExistingFile);
+      g->add_option("--samples", o->samples, "sample correspondences 'fa ua va fb ub vb' per line")
+          ->check(CLI::ExistingFile);
+      g->add_option("--fmap", o->fmap, "functional map C (k_B x k_A, A -> B; text or .npy)")->check(CLI::ExistingFile);
+      g->add_option("--softmap", o->softmap, "soft map (Matrix Market, |V_B| x |V_A| rows of weights)")
+          ->check(CLI::ExistingFile);
+      g->add_flag("--project", o->project, "closest-point projection of A's vertices onto B");
+      sub.add_option("--fmap-bases", o->fmap_bases, "bases PHI_A (|V_A| x k_A) and PHI_B (|V_B| x k_B)")
+          ->expected(2)
+          ->check(CLI::ExistingFile);
+      sub.add_option("--fmap-eigen", o->fmap_eigen, "compute both bases: first K cotan-Laplacian eigenfunctions")
+          ->check(CLI::PositiveNumber);
+      sub.add_flag("--fmap-transposed", o->fmap_transposed, "the C file stores the k_A x k_B transpose");
+      sub.add_flag("--softmap-transposed", o->softmap_transposed, "the soft map file is |V_A| x |V_B|");
+      sub.add_option("--align-landmarks", o->align_landmarks, "with --project: rigid alignment from landmarks")
+          ->expected(2)
+          ->check(CLI::ExistingFile);
+      sub.add_flag("--align-scale", o->align_scale, "with --align-landmarks: also fit a uniform scale");
+      sub.add_option("--root-a", o->root_a, "root vertex of A's tree-cotree basis (default: nearest the centroid)");
+      sub.add_option("--root-b", o->root_b, "root vertex of B's tree-cotree basis");
+      sub.add_option("--loops-a", o->loops_a, "user basis on A: 2g closed vertex loops, one per line")
+          ->check(CLI::ExistingFile);
+      sub.add_option("--loops-b", o->loops_b, "user basis on B")->check(CLI::ExistingFile);
+      sub.add_option("--objective", o->objective, "alignment (Eq. 18, default) | integral (Eq. 17)")
+          ->check(CLI::IsMember({"alignment", "integral"}));
+      sub.add_option("--metric", o->metric, "inner product of 1-forms in Eq. 18: edges (default) | hodge")
+          ->check(CLI::IsMember({"edges", "hodge"}));
+      sub.add_option("--time-limit", o->time_limit, "solver time limit in seconds (default 60)")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_option("--smoothness", o->smoothness, "weight of the harmonic regularizer in transport (1e-3)")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_option("--report", o->report, "also write a self-contained interactive HTML report");
+      sub.add_flag("-q,--quiet", o->quiet, "no progress output");
+      sub.add_flag("-v,--verbose", o->verbose, "more progress output");
+      return [o] { return run_infer(*o); };
+    }}};
+
+}  // namespace
+}  // namespace homap::cli
