@@ -61,7 +61,8 @@ homap_stage(paths     DEPS homap_homology PRIVATE_DEPS fmt::fmt)            # ho
 homap_stage(matching)                                                       # exact symplectic matching solver
 homap_stage(maps      DEPS homap_harmonic homap_operators PRIVATE_DEPS embree) # input maps, transport
 homap_stage(infer     DEPS homap_maps homap_matching homap_io nlohmann_json::nlohmann_json)
-homap_stage(report    DEPS homap_infer nlohmann_json::nlohmann_json)        # HTML report, exports
+homap_stage(report    DEPS homap_surface homap_io nlohmann_json::nlohmann_json) # HTML report, exports (no solver)
+include(report/viewer/viewer.cmake)                                         # three.js viewer bundled into homap_report
 
 add_library(homap INTERFACE)
 target_link_libraries(homap INTERFACE homap_surface homap_io homap_generate homap_operators homap_homology

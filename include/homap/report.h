@@ -1,0 +1,67 @@
+#pragma once
+// Seeing the result: a self-contained interactive HTML report (three.js viewer inlined at build time, geometry
+// embedded as base64 binary arrays) and exports of cycles and vertex fields for MeshLab, Blender, ParaView and
+// Polyscope. Depends only on a result.json (docs/result-format.md) and the two meshes, not on the solver.
+#include <Eigen/Core>
+#include <array>
+#include <iosfwd>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "homap/surface.h"
+
+namespace homap {
+
+/// Everything the report shows. Only `a`, `b` and `result` are required.
+struct ReportInputs {
+  const Surface* a = nullptr;
+  const Surface* b = nullptr;
+  /// The parsed result.json. Required keys: genus, homology_map (2g x 2g), basis_a, basis_b (2g closed vertex
+  /// sequences each, first vertex not repeated). Every other documented key is shown when present.
+  nlohmann::json result;
+  std::string result_source = "result.json";  ///< prefixes error messages
+  /// Correspondence samples as 3D points (samples_a[i] <-> samples_b[i]; drawn with matching colors).
+  std::vector<Eigen::Vector3d> samples_a, samples_b;
+  /// Periodic potentials as angles in turns (|V| x k; column j on A is carried to column j on B). Only the
+  /// fractional part matters; NaN marks a vertex where the potential is undefined (drawn gray).
+  Eigen::MatrixXd potentials_a, potentials_b;
+  /// Optional: per basis cycle a_j of A a closed vertex loop on B representing f_*([a_j]) (2g loops). When
+  /// empty, B shows its own basis cycles (dashed) and the legend reads out f_*[a_j] = Σ_i M_ij [b_i].
+  std::vector<std::vector<Index>> image_cycles_b;
+  std::string title;  ///< default: "homap: <A source> -> <B source>"
+};
+
+/// Writes the report (one HTML file, no network needed to view it), atomically. Throws InputError when the
+/// result does not fit the meshes (missing or mistyped key, genus mismatch, loop vertex out of range or two
+/// consecutive loop vertices not adjacent, sample or potential sizes wrong, non-finite values).
+void write_report_html(const std::string& path, const ReportInputs& inputs);
+void write_report_html(std::ostream& out, const ReportInputs& inputs);
+
+/// The bundled viewer script embedded in every report (three.js + OrbitControls + homap's viewer).
+std::string_view report_viewer_script();
+
+/// Cycles as OBJ polylines: the loop vertices' positions (`v`, each loop's vertices written on their own) and
+/// one closed `l` element per loop (first index repeated at the end), grouped as `o cycle_<j>`.
+void write_cycles_obj(const std::string& path, const Surface& surface,
+                      const std::vector<std::vector<Index>>& loops);
+
+/// Cycles as binary little-endian PLY: element vertex (float x y z) and element edge (int vertex1 vertex2,
+/// int cycle, uchar red green blue in the report's palette); one edge per consecutive vertex pair, closed.
+void write_cycles_ply(const std::string& path, const Surface& surface,
+                      const std::vector<std::vector<Index>>& loops);
+
+/// A named per-vertex scalar field (|V| values).
+using VertexField = std::pair<std::string, Eigen::VectorXd>;
+
+/// The mesh as binary little-endian PLY with one float vertex property per field (after x y z) and faces as
+/// `list uchar int vertex_indices`. Field names must be non-empty [A-Za-z0-9_], unique and not x, y or z.
+void write_mesh_with_scalars_ply(const std::string& path, const Surface& surface,
+                                 const std::vector<VertexField>& fields);
+
+/// RGB (0..255) of cycle j in the report's palette (distinct for the first 10, golden-angle hues after).
+std::array<unsigned char, 3> cycle_color(int j);
+
+}  // namespace homap

@@ -1,0 +1,295 @@
+// The HTML report: one self-contained file = a JSON metadata block (result + palette + sizes), the geometry as
+// base64 little-endian Float32/Uint32 arrays in <script type="application/octet-stream"> blocks, and the viewer
+// bundle (three.js + OrbitControls + viewer.js), inlined at build time (report/viewer/).
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <ostream>
+
+#include "homap/error.h"
+#include "homap/io.h"
+#include "homap/report.h"
+#include "report/loops.h"
+
+namespace homap {
+namespace report_detail {
+extern const char* const kViewerScript;
+extern const std::size_t kViewerScriptSize;
+}  // namespace report_detail
+
+std::string_view report_viewer_script() {
+  return {report_detail::kViewerScript, report_detail::kViewerScriptSize};
+}
+
+namespace {
+
+using nlohmann::json;
+
+/// Streams bytes as base64 (RFC 4648, padded), in blocks so a 1M-face mesh never exists twice as text.
+void write_base64(std::ostream& out, const unsigned char* data, size_t n) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  constexpr size_t kBlock = 3 * 16384;
+  std::string text;
+  text.reserve(kBlock / 3 * 4);
+  for (size_t start = 0; start < n; start += kBlock) {
+    const size_t end = std::min(n, start + kBlock);
+    text.clear();
+    size_t i = start;
+    for (; i + 3 <= end; i += 3) {
+      const unsigned w = (unsigned(data[i]) << 16) | (unsigned(data[i + 1]) << 8) | data[i + 2];
+      text += kAlphabet[w >> 18];
+      text += kAlphabet[(w >> 12) & 63];
+      text += kAlphabet[(w >> 6) & 63];
+      text += kAlphabet[w & 63];
+    }
+    if (i < end) {  // only in the last block, since kBlock is a multiple of 3
+      const unsigned w = (unsigned(data[i]) << 16) | (i + 1 < end ? unsigned(data[i + 1]) << 8 : 0u);
+      text += kAlphabet[w >> 18];
+      text += kAlphabet[(w >> 12) & 63];
+      text += i + 1 < end ? kAlphabet[(w >> 6) & 63] : '=';
+      text += '=';
+    }
+    out.write(text.data(), std::streamsize(text.size()));
+  }
+}
+
+template <class T>
+void to_little_endian(std::vector<T>& values) {
+  if constexpr (std::endian::native == std::endian::big)
+    for (T& x : values) {
+      unsigned char b[sizeof(T)];
+      std::memcpy(b, &x, sizeof(T));
+      std::reverse(b, b + sizeof(T));
+      std::memcpy(&x, b, sizeof(T));
+    }
+}
+
+/// Binary arrays collected while building the metadata; written after it.
+struct Blobs {
+  struct Blob {
+    std::string id, dtype;
+    std::vector<unsigned char> bytes;
+  };
+  std::vector<Blob> list;
+
+  template <class T>
+  json add(std::vector<T> values, const std::string& dtype) {
+    to_little_endian(values);
+    Blob blob{"homap-blob-" + std::to_string(list.size()), dtype, {}};
+    blob.bytes.resize(values.size() * sizeof(T));
+    std::memcpy(blob.bytes.data(), values.data(), blob.bytes.size());
+    list.push_back(std::move(blob));
+    return {{"id", list.back().id}, {"dtype", dtype}, {"count", values.size()}};
+  }
+};
+
+std::string key_path(const std::string& source, const std::string& key) { return source + ": key '" + key + "'"; }
+
+void require_matrix(const json& r, const std::string& key, size_t n, bool integer, const std::string& source) {
+  const json& m = r.at(key);
+  const auto bad = [&](const std::string& what) { throw InputError(key_path(source, key) + ": " + what); };
+  if (!m.is_array() || m.size() != n) bad("expected a " + std::to_string(n) + " x " + std::to_string(n) + " matrix");
+  for (size_t i = 0; i < n; ++i) {
+    if (!m[i].is_array() || m[i].size() != n)
+      bad("row " + std::to_string(i) + " is not a list of " + std::to_string(n) + " numbers");
+    for (size_t j = 0; j < n; ++j) {
+      const json& x = m[i][j];
+      if (integer ? !x.is_number_integer() : !(x.is_number() && std::isfinite(x.get<double>())))
+        bad("entry (" + std::to_string(i) + ", " + std::to_string(j) + ") is not " +
+            (integer ? "an integer" : "a finite number"));
+    }
+  }
+}
+
+std::vector<std::vector<Index>> read_loops(const json& r, const std::string& key, size_t n, const Surface& s,
+                                           const std::string& source) {
+  const json& loops = r.at(key);
+  if (!loops.is_array() || loops.size() != n)
+    throw InputError(key_path(source, key) + ": expected " + std::to_string(n) + " loops (2g), got " +
+                     (loops.is_array() ? std::to_string(loops.size()) : std::string("no list")));
+  std::vector<std::vector<Index>> out(n);
+  for (size_t j = 0; j < n; ++j) {
+    if (!loops[j].is_array()) throw InputError(key_path(source, key) + ": loop " + std::to_string(j) + " is not a list");
+    for (size_t i = 0; i < loops[j].size(); ++i) {
+      const json& v = loops[j][i];
+      if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= s.num_vertices())
+        throw InputError(key_path(source, key) + " loop " + std::to_string(j) + " position " + std::to_string(i) +
+                         ": " + v.dump() + " is not a vertex of " + s.source() + " (" +
+                         std::to_string(s.num_vertices()) + " vertices)");
+      out[j].push_back(Index(v.get<long long>()));
+    }
+  }
+  report_detail::check_vertex_loops(s, out, key_path(source, key));
+  return out;
+}
+
+/// Checks that the result fits the meshes; every optional key that is present must have the documented type.
+void validate(const ReportInputs& in) {
+  const std::string& src = in.result_source;
+  if (!in.a || !in.b) throw InputError("report: both surfaces A and B are required");
+  const json& r = in.result;
+  if (!r.is_object()) throw InputError(src + ": expected a JSON object (the result of homap infer)");
+  for (const char* key : {"genus", "homology_map", "basis_a", "basis_b"})
+    if (!r.contains(key)) throw InputError(key_path(src, key) + " is missing");
+  if (!r["genus"].is_number_integer() || r["genus"].get<long long>() < 0 || r["genus"].get<long long>() > 1000)
+    throw InputError(key_path(src, "genus") + ": expected a non-negative integer, got " + r["genus"].dump());
+  const int g = r["genus"].get<int>();
+  for (const Surface* s : {in.a, in.b})
+    if (s->genus() != g)
+      throw InputError(src + ": genus " + std::to_string(g) + " but " + (s == in.a ? "A" : "B") + " (" +
+                       s->source() + ") has genus " + std::to_string(s->genus()) +
+                       " (are these the meshes the result was computed on?)");
+  const size_t n = 2 * size_t(g);
+  require_matrix(r, "homology_map", n, true, src);
+  for (const char* key : {"cohomology_map", "intersection_form_a", "intersection_form_b"})
+    if (r.contains(key)) require_matrix(r, key, n, true, src);
+  for (const char* key : {"unconstrained_cohomology_map", "period_matrix"})
+    if (r.contains(key)) require_matrix(r, key, n, false, src);
+  for (const char* key : {"objective", "lower_bound", "residual_constant", "runner_up_lower_bound"})
+    if (r.contains(key) && !r[key].is_number()) throw InputError(key_path(src, key) + ": expected a number");
+  if (r.contains("status") && !r["status"].is_string()) throw InputError(key_path(src, "status") + ": expected a string");
+  if (r.contains("runner_up") && !r["runner_up"].is_null()) {
+    const json& ru = r["runner_up"];
+    if (!ru.is_object() || !ru.contains("cohomology_map") || !ru.contains("objective") || !ru["objective"].is_number())
+      throw InputError(key_path(src, "runner_up") + ": expected null or {\"cohomology_map\", \"objective\"}");
+    require_matrix(ru, "cohomology_map", n, true, src + ": runner_up");
+  }
+  for (const char* key : {"timings", "map", "settings"})
+    if (r.contains(key) && !r[key].is_object()) throw InputError(key_path(src, key) + ": expected an object");
+  read_loops(r, "basis_a", n, *in.a, src);
+  read_loops(r, "basis_b", n, *in.b, src);
+  if (!in.image_cycles_b.empty()) {
+    if (in.image_cycles_b.size() != n)
+      throw InputError("report: " + std::to_string(in.image_cycles_b.size()) + " image cycles on B given, expected " +
+                       std::to_string(n) + " (one per basis cycle of A)");
+    report_detail::check_vertex_loops(*in.b, in.image_cycles_b, "report: image cycle on B,");
+  }
+  if (!in.samples_a.empty() && !in.samples_b.empty() && in.samples_a.size() != in.samples_b.size())
+    throw InputError("report: " + std::to_string(in.samples_a.size()) + " samples on A but " +
+                     std::to_string(in.samples_b.size()) + " on B (they are pairs)");
+  for (const auto* samples : {&in.samples_a, &in.samples_b})
+    for (size_t i = 0; i < samples->size(); ++i)
+      if (!(*samples)[i].allFinite())
+        throw InputError(std::string("report: sample ") + std::to_string(i) + " on " +
+                         (samples == &in.samples_a ? "A" : "B") + " is not finite");
+  for (const auto& [p, s, name] : {std::tuple{&in.potentials_a, in.a, "A"}, std::tuple{&in.potentials_b, in.b, "B"}}) {
+    if (p->size() == 0) continue;
+    if (p->rows() != s->num_vertices())
+      throw InputError(std::string("report: potentials on ") + name + " have " + std::to_string(p->rows()) +
+                       " rows but " + s->source() + " has " + std::to_string(s->num_vertices()) + " vertices");
+    for (Eigen::Index j = 0; j < p->cols(); ++j)
+      for (Eigen::Index v = 0; v < p->rows(); ++v)
+        if (std::isinf((*p)(v, j)))
+          throw InputError(std::string("report: potential ") + std::to_string(j) + " on " + name +
+                           " is infinite at vertex " + std::to_string(v));
+  }
+  if (in.potentials_a.size() && in.potentials_b.size() && in.potentials_a.cols() != in.potentials_b.cols())
+    throw InputError("report: " + std::to_string(in.potentials_a.cols()) + " potentials on A but " +
+                     std::to_string(in.potentials_b.cols()) + " on B (column j on A is carried to column j on B)");
+}
+
+json surface_meta(const Surface& s, const std::vector<Eigen::Vector3d>& samples, const Eigen::MatrixXd& potentials,
+                  Blobs& blobs) {
+  std::vector<float> positions(size_t(s.num_vertices()) * 3);
+  for (Index v = 0; v < s.num_vertices(); ++v)
+    for (int c = 0; c < 3; ++c) positions[3 * size_t(v) + c] = float(s.V()(v, c));
+  std::vector<std::uint32_t> faces(size_t(s.num_faces()) * 3);
+  for (Index f = 0; f < s.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) faces[3 * size_t(f) + k] = std::uint32_t(s.F()(f, k));
+  json meta = {{"name", s.source()},
+               {"vertices", s.num_vertices()},
+               {"faces", s.num_faces()},
+               {"positions", blobs.add(std::move(positions), "f32")},
+               {"triangles", blobs.add(std::move(faces), "u32")},
+               {"samples", nullptr},
+               {"potentials", nullptr},
+               {"potential_count", potentials.size() ? potentials.cols() : 0}};
+  if (!samples.empty()) {
+    std::vector<float> points;
+    points.reserve(samples.size() * 3);
+    for (const auto& p : samples)
+      for (int c = 0; c < 3; ++c) points.push_back(float(p[c]));
+    meta["samples"] = blobs.add(std::move(points), "f32");
+  }
+  if (potentials.size()) {  // column-major: potential j is contiguous
+    std::vector<float> values(size_t(potentials.size()));
+    for (Eigen::Index j = 0; j < potentials.cols(); ++j)
+      for (Eigen::Index v = 0; v < potentials.rows(); ++v)
+        values[size_t(j * potentials.rows() + v)] = float(potentials(v, j));
+    meta["potentials"] = blobs.add(std::move(values), "f32");
+  }
+  return meta;
+}
+
+/// JSON inside <script>: "</" must not appear literally (it could close the element); "<\/" is the same JSON.
+std::string script_safe(std::string text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') {
+      out += "<\\/";
+      ++i;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+std::string html_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_report_html(std::ostream& out, const ReportInputs& in) {
+  validate(in);
+  const int g = in.result["genus"].get<int>();
+  Blobs blobs;
+  json palette = json::array();
+  for (int j = 0; j < 2 * g; ++j) {
+    const auto c = cycle_color(j);
+    palette.push_back({c[0], c[1], c[2]});
+  }
+  json image_cycles = nullptr;
+  if (!in.image_cycles_b.empty()) image_cycles = in.image_cycles_b;
+  const std::string title =
+      in.title.empty() ? "homap: " + in.a->source() + " \u2192 " + in.b->source() : in.title;
+  const json meta = {{"format", "homap-report-1"},
+                     {"title", title},
+                     {"result_source", in.result_source},
+                     {"result", in.result},
+                     {"palette", palette},
+                     {"a", surface_meta(*in.a, in.samples_a, in.potentials_a, blobs)},
+                     {"b", surface_meta(*in.b, in.samples_b, in.potentials_b, blobs)},
+                     {"image_cycles_b", image_cycles}};
+  out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+      << "<title>" << html_escape(title) << "</title>\n</head>\n<body>\n"
+      << "<noscript>This homap report needs JavaScript and WebGL.</noscript>\n"
+      << "<script type=\"application/json\" id=\"homap-meta\">" << script_safe(meta.dump()) << "</script>\n";
+  for (const auto& blob : blobs.list) {
+    out << "<script type=\"application/octet-stream\" id=\"" << blob.id << "\" data-dtype=\"" << blob.dtype << "\">";
+    write_base64(out, blob.bytes.data(), blob.bytes.size());
+    out << "</script>\n";
+  }
+  out << "<script>\n" << report_viewer_script() << "\n</script>\n</body>\n</html>\n";
+  if (!out) throw std::runtime_error("report: writing the HTML failed");
+}
+
+void write_report_html(const std::string& path, const ReportInputs& inputs) {
+  validate(inputs);  // before creating any file
+  write_atomically(path, [&](std::ostream& out) { write_report_html(out, inputs); }, true);
+}
+
+}  // namespace homap
