@@ -27,17 +27,8 @@ Eigen::VectorXd form_weights(const Surface& b, FormMetric metric) {
   return w.cwiseMax(floor);
 }
 
-nlohmann::json to_json(const MatrixXi& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Index i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-nlohmann::json to_json(const Eigen::MatrixXd& m) {
+template <typename Matrix>
+nlohmann::json to_json(const Matrix& m) {
   nlohmann::json rows = nlohmann::json::array();
   for (Index i = 0; i < m.rows(); ++i) {
     nlohmann::json row = nlohmann::json::array();
