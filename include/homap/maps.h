@@ -1,17 +1,33 @@
 #pragma once
 // Input maps A -> B (Sec. 5.4–5.5, 6.1). Every kind implements one interface: carry complex vertex fields
 // of A onto B's vertices. Adding a kind means adding one InputMap subclass and its reader.
+//
+// Kinds and their one place each (all readers throw InputError "<file>:<line>: ..." on bad input):
+//   1 vertex-to-point map (.vtpm)      read_vtpm / vtpm_map, write_vtpm
+//   2 vertex-to-vertex map             read_v2v / v2v_map
+//   3 landmarks (.pinned, .vts, pairs) read_landmarks, read_landmark_pairs / landmark_map
+//   4 sample correspondences           read_samples / samples_map
+//   5 functional map                   read_dense_matrix, read_npy, laplacian_eigenbasis / make_functional_map,
+//                                      functional_map
+//   6 soft map (.mtx)                  read_matrix_market / make_soft_map, soft_map
+//   7 extrinsic projection             rigid_alignment, closest_points / projection_map
+// Kinds 1–4 and 7 are point correspondences and share make_correspondence_map.
+// Conventions: maps go A -> B; vertex and face indices are 0-based in mesh-file order; the cotan Laplacian
+// is positive semi-definite.
 #include <Eigen/Core>
 #include <Eigen/Sparse>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "homap/operators.h"
 #include "homap/surface.h"
 
 namespace homap {
 
 /// A point on a triangle: (1 − u − v)·p0 + u·p1 + v·p2 with p_k = corner k of face `face` in file order.
+/// face = -1 means "no point" (used for vertices of A without image in sparse or partial maps).
 struct SurfacePoint {
   Index face = -1;
   double u = 0, v = 0;
@@ -41,9 +57,16 @@ struct Correspondences {
 };
 
 struct TransportOptions {
-  double smoothness_weight = 1e-3;  ///< w
+  /// w in Σ|P_b z − P_a z_a|² + w zᴴ L M⁻¹ L z (L cotan Laplacian, M lumped mass of B with B scaled to unit
+  /// total area, so w does not depend on the mesh's units).
+  double smoothness_weight = 1e-3;
+  /// A transported value with |z| below this is "near zero": not normalized (point maps) or filled (operator
+  /// maps). Inputs are unit-modulus, so transported values are weighted averages of modulus ≤ 1.
+  double near_zero_modulus = 1e-6;
 };
 
+/// The point map of kinds 1–4 and 7. Throws InputError when `pairs` is empty, the two sides differ in length,
+/// or a point's face is out of range or its coordinates are not finite. The factorization happens here.
 std::unique_ptr<InputMap> make_correspondence_map(const Surface& a, const Surface& b, Correspondences pairs,
                                                   std::string kind, Index clamped = 0,
                                                   const TransportOptions& options = {});
@@ -51,5 +74,136 @@ std::unique_ptr<InputMap> make_correspondence_map(const Surface& a, const Surfac
 /// Decoded images f(B_A): transports the periodic potentials of A's forms and decodes them on B's edges.
 Eigen::MatrixXd transport_forms(const Surface& a, const Surface& b, const Eigen::MatrixXd& forms_on_a,
                                 const InputMap& map, TransportStats& stats);
+
+// ---- Points ------------------------------------------------------------------------------------------------
+
+/// Vertex v as a surface point (a corner of one incident face).
+SurfacePoint vertex_point(const Surface& s, Index v);
+/// Position of a surface point.
+Eigen::Vector3d point_position(const Surface& s, const SurfacePoint& p);
+/// Barycentric coordinates (w0, w1, w2) = (1−u−v, u, v) within |excess| ≤ 1e-3 of the triangle are clamped
+/// into it (returns true when clamped); returns std::nullopt for non-finite or farther-out coordinates.
+std::optional<bool> clamp_barycentric(double& u, double& v);
+
+// ---- 1. Vertex-to-point map (.vtpm, format in shared/data/README.md) --------------------------------------
+
+/// Images of A's vertices on B (face -1: no image) and the number of clamped coordinates.
+struct VertexToPointMap {
+  std::vector<SurfacePoint> image;  ///< |V_A| entries
+  Index clamped = 0;
+};
+/// Validates the vertex counts (lines 1–2), that every (v0, v1) is a halfedge of B (or `-1 -1 0 0`), the
+/// coordinates (clamped as clamp_barycentric) and that at least one vertex has an image.
+VertexToPointMap read_vtpm(const std::string& path, const Surface& a, const Surface& b);
+/// Writes a .vtpm (atomically) for |image| vertices of A; face -1 writes `-1 -1 0 0`.
+void write_vtpm(const std::string& path, const Surface& b, const std::vector<SurfacePoint>& image);
+/// Correspondences (vertex i of A, image[i]) for every vertex with an image.
+Correspondences vertex_correspondences(const Surface& a, const std::vector<SurfacePoint>& image);
+std::unique_ptr<InputMap> vtpm_map(const Surface& a, const Surface& b, const std::string& path,
+                                   const TransportOptions& options = {});
+
+// ---- 2. Vertex-to-vertex map --------------------------------------------------------------------------------
+
+/// One target vertex of B per line, one line per vertex of A in order; -1 = no image. '#' starts a comment.
+std::vector<Index> read_v2v(const std::string& path, const Surface& a, const Surface& b);
+std::unique_ptr<InputMap> v2v_map(const Surface& a, const Surface& b, const std::string& path,
+                                  const TransportOptions& options = {});
+
+// ---- 3. Landmarks --------------------------------------------------------------------------------------------
+
+/// Paired landmark files (line i of A's file ↔ line i of B's file), each `.pinned` (one vertex per line) or
+/// `.vts` (`vertex x y z`, coordinates ignored). The files must have the same number of landmarks.
+Correspondences read_landmarks(const std::string& path_a, const std::string& path_b, const Surface& a,
+                               const Surface& b);
+/// One file with two columns `vertex_of_A vertex_of_B` per line.
+Correspondences read_landmark_pairs(const std::string& path, const Surface& a, const Surface& b);
+std::unique_ptr<InputMap> landmark_map(const Surface& a, const Surface& b, const std::string& path_a,
+                                       const std::string& path_b, const TransportOptions& options = {});
+std::unique_ptr<InputMap> landmark_map(const Surface& a, const Surface& b, const std::string& pairs_path,
+                                       const TransportOptions& options = {});
+
+// ---- 4. Sample correspondences ---------------------------------------------------------------------------
+
+struct SampleCorrespondences {
+  Correspondences pairs;
+  Index clamped = 0;
+};
+/// One pair per line: `fa ua va fb ub vb` (faces and SurfacePoint coordinates on A and B). '#' comments.
+SampleCorrespondences read_samples(const std::string& path, const Surface& a, const Surface& b);
+std::unique_ptr<InputMap> samples_map(const Surface& a, const Surface& b, const std::string& path,
+                                      const TransportOptions& options = {});
+
+// ---- 5. Functional map ---------------------------------------------------------------------------------------
+
+/// Dense real matrix from a `.npy` file (float64/float32, little-endian, C or Fortran order, 1-D read as a
+/// column) or otherwise a whitespace-separated text file (one row per line, '#' comments).
+Eigen::MatrixXd read_dense_matrix(const std::string& path);
+Eigen::MatrixXd read_npy(const std::string& path);
+/// The k eigenfunctions of L φ = λ M φ with smallest λ (L cotan Laplacian, M lumped mass), M-orthonormal
+/// (Φᵀ M Φ = I), sorted by increasing λ (Spectra, shift-invert with a CHOLMOD factorization). |V| x k.
+Eigen::MatrixXd laplacian_eigenbasis(const Surface& s, Index k, Eigen::VectorXd* eigenvalues = nullptr);
+
+struct FunctionalMapOptions {
+  /// false: C is k_B x k_A and maps A's coefficients to B's (pyFM's FM_12 with A = mesh1).
+  /// true: the stored matrix is k_A x k_B and C is its transpose.
+  bool transposed = false;
+  TransportOptions transport;
+};
+/// z_B = Φ_B C Φ_Aᵀ M_A z_A (M_A lumped mass, so Φ_A must be M_A-orthonormal), then normalized; B vertices with
+/// near-zero results are filled by harmonic least squares. C must be k_B x k_A (after `transposed`),
+/// Φ_A |V_A| x k_A, Φ_B |V_B| x k_B; otherwise InputError naming the shapes.
+std::unique_ptr<InputMap> make_functional_map(const Surface& a, const Surface& b, Eigen::MatrixXd C,
+                                              Eigen::MatrixXd basis_a, Eigen::MatrixXd basis_b,
+                                              const FunctionalMapOptions& options = {});
+/// Reads C (and the bases, text or .npy); empty basis paths mean "compute laplacian_eigenbasis", which needs a
+/// square C (k x k).
+std::unique_ptr<InputMap> functional_map(const Surface& a, const Surface& b, const std::string& c_path,
+                                         const std::string& basis_a_path = "",
+                                         const std::string& basis_b_path = "",
+                                         const FunctionalMapOptions& options = {});
+
+// ---- 6. Soft map --------------------------------------------------------------------------------------------
+
+/// Matrix Market coordinate file (real/integer/pattern, general/symmetric), 1-based entries. Errors name the
+/// file and line; negative or non-finite values are rejected when `nonnegative`.
+SparseMatrix read_matrix_market(const std::string& path, bool nonnegative = true);
+
+struct SoftMapOptions {
+  /// false: W is |V_B| x |V_A| (row b = weights of B's vertex b over A's vertices); true: the stored matrix is
+  /// |V_A| x |V_B| and W is its transpose.
+  bool transposed = false;
+  TransportOptions transport;
+};
+/// z_B = rownormalize(W) z_A, then normalized; empty rows and near-zero results are filled harmonically.
+std::unique_ptr<InputMap> make_soft_map(const Surface& a, const Surface& b, SparseMatrix W,
+                                        const SoftMapOptions& options = {}, const std::string& source = "");
+std::unique_ptr<InputMap> soft_map(const Surface& a, const Surface& b, const std::string& path,
+                                   const SoftMapOptions& options = {});
+
+// ---- 7. Extrinsic projection -------------------------------------------------------------------------------
+
+/// x ↦ s·R·x + t mapping A's positions near B's.
+struct RigidTransform {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  double scale = 1;
+  double rms_residual = 0;  ///< RMS distance of the aligned pairs
+  Eigen::Vector3d operator()(const Eigen::Vector3d& x) const { return scale * (rotation * x) + translation; }
+};
+/// Least-squares rigid (optionally uniformly scaled) alignment of the points pairs.on_a onto pairs.on_b
+/// (Umeyama). Throws InputError for fewer than 3 pairs or (near-)collinear points.
+RigidTransform rigid_alignment(const Surface& a, const Surface& b, const Correspondences& pairs,
+                               bool with_scale = false);
+/// Exact closest point on B's triangles for every row of `points` (Embree BVH point queries).
+std::vector<SurfacePoint> closest_points(const Surface& b, const MatrixX3d& points);
+
+struct ProjectionOptions {
+  /// Pairs to align A to B first (e.g. read_landmarks, or vertex_correspondences of another map); none: A as is.
+  std::optional<Correspondences> align_with;
+  bool with_scale = false;
+  TransportOptions transport;
+};
+/// Each vertex of A (after the optional alignment) maps to its closest point on B.
+std::unique_ptr<InputMap> projection_map(const Surface& a, const Surface& b, const ProjectionOptions& options = {});
 
 }  // namespace homap

@@ -1,0 +1,134 @@
+// Soft maps: a non-negative sparse matrix of weights (Matrix Market), rows normalized.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "homap/error.h"
+#include "homap/maps.h"
+#include "maps/text.h"
+#include "maps/transport.h"
+
+namespace homap {
+
+SparseMatrix read_matrix_market(const std::string& path, bool nonnegative) {
+  std::string banner;
+  {
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open file");
+    std::getline(in, banner);
+  }
+  std::string lower = banner;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::istringstream words(lower);
+  std::string tag, object, format, field, symmetry;
+  words >> tag >> object >> format >> field >> symmetry;
+  if (tag != "%%matrixmarket" || object != "matrix")
+    throw InputError(path + ":1: not a Matrix Market file (expected '%%MatrixMarket matrix ...')");
+  if (format != "coordinate")
+    throw InputError(path + ":1: Matrix Market format '" + format + "' is not supported (need 'coordinate')");
+  if (field != "real" && field != "integer" && field != "pattern")
+    throw InputError(path + ":1: Matrix Market field '" + field + "' is not supported (need real, integer or pattern)");
+  if (symmetry != "general" && symmetry != "symmetric")
+    throw InputError(path + ":1: Matrix Market symmetry '" + symmetry + "' is not supported (need general or symmetric)");
+  const bool pattern = field == "pattern", symmetric = symmetry == "symmetric";
+
+  maps_detail::TextLines lines(path, '%');  // the banner is a '%' line too
+  std::vector<std::string_view> t;
+  if (!lines.next(t)) throw InputError(path + ": missing size line 'rows cols entries'");
+  lines.expect_tokens(t, 3, "rows cols entries");
+  const long long rows = lines.integer(t[0], "row count"), cols = lines.integer(t[1], "column count"),
+                  entries = lines.integer(t[2], "entry count");
+  if (rows < 1 || cols < 1 || entries < 0 || rows > (1ll << 30) || cols > (1ll << 30))
+    lines.fail("invalid matrix size " + std::to_string(rows) + " x " + std::to_string(cols) + " with " +
+               std::to_string(entries) + " entries");
+  if (symmetric && rows != cols) lines.fail("a symmetric matrix must be square");
+  if (entries > rows * cols) lines.fail("more entries than the matrix has cells");
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(size_t(std::min<long long>(entries, 1ll << 26)) * (symmetric ? 2 : 1));
+  long long read = 0;
+  while (lines.next(t)) {
+    if (read == entries) lines.fail("more than the " + std::to_string(entries) + " entries the size line declares");
+    lines.expect_tokens(t, pattern ? 2 : 3, pattern ? "row col" : "row col value");
+    const Index i = lines.index(t[0], Index(rows) + 1, "row", 1) - 1;
+    const Index j = lines.index(t[1], Index(cols) + 1, "column", 1) - 1;
+    const double value = pattern ? 1.0 : lines.real(t[2], "value");
+    if (nonnegative && value < 0) lines.fail("negative weight " + std::string(t[2]) + " (soft-map weights must be >= 0)");
+    triplets.emplace_back(i, j, value);
+    if (symmetric && i != j) triplets.emplace_back(j, i, value);
+    ++read;
+  }
+  if (read < entries)
+    throw InputError(path + ": has " + std::to_string(read) + " entries, but the size line declares " +
+                     std::to_string(entries));
+  SparseMatrix W{Index(rows), Index(cols)};
+  W.setFromTriplets(triplets.begin(), triplets.end());  // duplicates are summed, as Matrix Market readers do
+  return W;
+}
+
+namespace {
+
+class SoftMap final : public InputMap {
+ public:
+  SoftMap(const Surface& a, const Surface& b, SparseMatrix W, const SoftMapOptions& options, const std::string& source)
+      : options_(options) {
+    const std::string name = source.empty() ? std::string("soft map") : source;
+    if (options.transposed) W = SparseMatrix(W.transpose());
+    if (W.rows() != b.num_vertices() || W.cols() != a.num_vertices())
+      throw InputError(name + ": matrix is " + std::to_string(W.rows()) + " x " + std::to_string(W.cols()) +
+                       (options.transposed ? " (after transposing)" : "") + ", but must be |V_B| x |V_A| = " +
+                       std::to_string(b.num_vertices()) + " x " + std::to_string(a.num_vertices()));
+    Eigen::VectorXd row_sum = Eigen::VectorXd::Zero(W.rows());
+    for (Index k = 0; k < W.outerSize(); ++k)
+      for (SparseMatrix::InnerIterator it(W, k); it; ++it) {
+        if (!std::isfinite(it.value()) || it.value() < 0)
+          throw InputError(name + ": entry (" + std::to_string(it.row()) + ", " + std::to_string(it.col()) +
+                           ") is negative or not finite");
+        row_sum[it.row()] += it.value();
+      }
+    empty_.assign(size_t(W.rows()), 0);
+    Index samples = 0;
+    Eigen::VectorXd scale(W.rows());
+    for (Index r = 0; r < Index(W.rows()); ++r) {
+      empty_[size_t(r)] = !(row_sum[r] > 0);
+      samples += !empty_[size_t(r)];
+      scale[r] = row_sum[r] > 0 ? 1 / row_sum[r] : 0;
+    }
+    if (samples == 0) throw InputError(name + ": empty map (every row is zero)");
+    W_ = scale.asDiagonal() * W;
+    stats_.kind = "softmap";
+    stats_.samples = samples;
+    smoothness_ = maps_detail::smoothness_term(b, options.transport.smoothness_weight);
+  }
+
+  Eigen::MatrixXcd transport(const Eigen::MatrixXcd& fields_on_a, TransportStats& stats) const override {
+    maps_detail::check_fields(Index(W_.cols()), fields_on_a, stats_.kind);
+    stats = stats_;
+    Eigen::MatrixXcd z = W_ * fields_on_a;
+    std::vector<char> bad = maps_detail::near_zero_rows(z, options_.transport.near_zero_modulus);
+    for (size_t v = 0; v < bad.size(); ++v) bad[v] |= empty_[v];
+    maps_detail::fill_harmonically(smoothness_, z, bad, options_.transport, stats);
+    return z;
+  }
+
+ private:
+  SoftMapOptions options_;
+  TransportStats stats_;
+  SparseMatrix W_, smoothness_;
+  std::vector<char> empty_;
+};
+
+}  // namespace
+
+std::unique_ptr<InputMap> make_soft_map(const Surface& a, const Surface& b, SparseMatrix W,
+                                        const SoftMapOptions& options, const std::string& source) {
+  return std::make_unique<SoftMap>(a, b, std::move(W), options, source);
+}
+
+std::unique_ptr<InputMap> soft_map(const Surface& a, const Surface& b, const std::string& path,
+                                   const SoftMapOptions& options) {
+  return make_soft_map(a, b, read_matrix_market(path), options, path);
+}
+
+}  // namespace homap

@@ -1,0 +1,87 @@
+#pragma once
+// Line-numbered tokenizing of the small text formats of input maps (private to the maps stage).
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "homap/error.h"
+#include "homap/surface.h"
+
+namespace homap::maps_detail {
+
+/// Reads a text file line by line, skipping blank lines and '#' comments; errors are "<path>:<line>: what".
+class TextLines {
+ public:
+  explicit TextLines(std::string path, char comment = '#') : path_(std::move(path)), comment_(comment) {
+    in_.open(path_);
+    if (!in_) throw InputError(path_ + ": cannot open file");
+  }
+
+  /// Next non-empty line split into tokens; false at the end of the file.
+  bool next(std::vector<std::string_view>& tokens) {
+    while (std::getline(in_, line_)) {
+      ++number_;
+      if (const auto c = line_.find(comment_); c != std::string::npos) line_.resize(c);
+      tokens.clear();
+      std::string_view rest(line_);
+      while (true) {
+        const auto b = rest.find_first_not_of(" \t\r,");
+        if (b == std::string_view::npos) break;
+        rest.remove_prefix(b);
+        const auto e = rest.find_first_of(" \t\r,");
+        tokens.push_back(rest.substr(0, e));
+        if (e == std::string_view::npos) break;
+        rest.remove_prefix(e);
+      }
+      if (!tokens.empty()) return true;
+    }
+    if (in_.bad()) throw InputError(path_ + ": read error");
+    return false;
+  }
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(path_ + ":" + std::to_string(number_) + ": " + what);
+  }
+  void expect_tokens(const std::vector<std::string_view>& tokens, size_t n, const char* layout) const {
+    if (tokens.size() != n)
+      fail("expected " + std::to_string(n) + " values (" + layout + "), found " + std::to_string(tokens.size()));
+  }
+  long long integer(std::string_view token, const char* what) const {
+    long long value = 0;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (ec != std::errc() || end != token.data() + token.size())
+      fail(std::string(what) + " '" + std::string(token) + "' is not an integer");
+    return value;
+  }
+  double real(std::string_view token, const char* what) const {
+    // strtod (not from_chars) to accept "inf"/"nan" spellings and report them as non-finite below.
+    const std::string s(token);
+    char* end = nullptr;
+    const double value = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size()) fail(std::string(what) + " '" + s + "' is not a number");
+    if (!std::isfinite(value)) fail(std::string(what) + " '" + s + "' is not finite");
+    return value;
+  }
+  /// An index in [lo, n) (lo = -1 admits "none").
+  Index index(std::string_view token, Index n, const char* what, Index lo = 0) const {
+    const long long value = integer(token, what);
+    if (value < lo || value >= n)
+      fail(std::string(what) + " " + std::to_string(value) + " is out of range [" + std::to_string(lo) + ", " +
+           std::to_string(n) + ")");
+    return Index(value);
+  }
+  const std::string& path() const { return path_; }
+  int line() const { return number_; }
+
+ private:
+  std::string path_;
+  char comment_;
+  std::ifstream in_;
+  std::string line_;
+  int number_ = 0;
+};
+
+}  // namespace homap::maps_detail

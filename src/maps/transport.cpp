@@ -1,0 +1,176 @@
+// The least-squares transport of point correspondences (Sec. 5.5), the harmonic fill of operator maps, and
+// transport_forms.
+#include "maps/transport.h"
+
+#include <cmath>
+#include <string>
+
+#include "homap/error.h"
+#include "homap/harmonic.h"
+
+namespace homap {
+namespace maps_detail {
+
+SparseMatrix smoothness_term(const Surface& b, double weight) {
+  if (!(weight > 0) || !std::isfinite(weight))
+    throw InputError("smoothness weight must be positive and finite, got " + std::to_string(weight));
+  const SparseMatrix L = cotan_laplacian(b);
+  Eigen::VectorXd m = lumped_mass(b);
+  const double area = m.sum();
+  // A vertex whose faces all have zero area would make M⁻¹ infinite; give it a tiny share instead.
+  const double floor = 1e-12 * area / double(m.size());
+  Eigen::VectorXd inverse_mass(m.size());
+  for (Index v = 0; v < Index(m.size()); ++v) inverse_mass[v] = weight * area / std::max(m[v], floor);
+  return SparseMatrix(L * inverse_mass.asDiagonal() * L);
+}
+
+Eigen::MatrixXcd solve_complex(const PositiveDefiniteSolver& K, const Eigen::MatrixXcd& rhs) {
+  const Index k = Index(rhs.cols());
+  Eigen::MatrixXd parts(rhs.rows(), 2 * k);
+  parts << rhs.real(), rhs.imag();
+  const Eigen::MatrixXd x = K.solve(parts);
+  Eigen::MatrixXcd z(rhs.rows(), k);
+  z.real() = x.leftCols(k);
+  z.imag() = x.rightCols(k);
+  return z;
+}
+
+std::vector<char> near_zero_rows(const Eigen::MatrixXcd& z, double eps) {
+  std::vector<char> bad(size_t(z.rows()), 0);
+  for (Index v = 0; v < Index(z.rows()); ++v)
+    for (Index j = 0; j < Index(z.cols()); ++j)
+      if (!(std::abs(z(v, j)) >= eps)) bad[size_t(v)] = 1;  // also catches NaN
+  return bad;
+}
+
+Index normalize_to_unit(Eigen::MatrixXcd& z, double eps) {
+  Index rows = 0;
+  for (Index v = 0; v < Index(z.rows()); ++v) {
+    bool small = false;
+    for (Index j = 0; j < Index(z.cols()); ++j) {
+      const double r = std::abs(z(v, j));
+      if (r >= eps) {
+        z(v, j) /= r;
+      } else {
+        z(v, j) = 0;
+        small = true;
+      }
+    }
+    rows += small;
+  }
+  return rows;
+}
+
+void fill_harmonically(const SparseMatrix& smoothness, Eigen::MatrixXcd& z, const std::vector<char>& bad,
+                       const TransportOptions& options, TransportStats& stats) {
+  const Index n = Index(z.rows());
+  Index good = 0;
+  for (char x : bad) good += !x;
+  stats.filled = n - good;
+  if (good == n) {
+    stats.near_zero = normalize_to_unit(z, options.near_zero_modulus);
+    return;
+  }
+  if (good == 0)
+    throw NumericalError("input map (" + stats.kind + ") leaves every vertex of B empty or near zero");
+  SparseMatrix K = smoothness;
+  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(n, z.cols());
+  for (Index v = 0; v < n; ++v)
+    if (!bad[size_t(v)]) {
+      K.coeffRef(v, v) += 1.0;
+      rhs.row(v) = z.row(v);
+    }
+  const PositiveDefiniteSolver solver(K);
+  const Eigen::MatrixXcd fit = solve_complex(solver, rhs);
+  for (Index v = 0; v < n; ++v)
+    if (bad[size_t(v)]) z.row(v) = fit.row(v);
+  stats.near_zero = normalize_to_unit(z, options.near_zero_modulus);
+}
+
+void check_fields(Index vertices_of_a, const Eigen::MatrixXcd& fields_on_a, const std::string& kind) {
+  if (fields_on_a.rows() != vertices_of_a)
+    throw InputError(kind + " map: fields have " + std::to_string(fields_on_a.rows()) + " rows, but A has " +
+                     std::to_string(vertices_of_a) + " vertices");
+}
+
+}  // namespace maps_detail
+
+namespace {
+using namespace maps_detail;
+
+// Barycentric evaluation matrix (|points| x |V|).
+SparseMatrix evaluation_matrix(const Surface& s, const std::vector<SurfacePoint>& points, const char* side) {
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(3 * points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    const SurfacePoint& p = points[i];
+    if (p.face < 0 || p.face >= s.num_faces())
+      throw InputError(std::string("correspondence ") + std::to_string(i) + ": face " + std::to_string(p.face) +
+                       " of " + side + " is out of range");
+    if (!std::isfinite(p.u) || !std::isfinite(p.v))
+      throw InputError(std::string("correspondence ") + std::to_string(i) + ": non-finite coordinates on " +
+                       side);
+    const double w[3] = {1 - p.u - p.v, p.u, p.v};
+    for (int k = 0; k < 3; ++k)
+      if (w[k] != 0) triplets.emplace_back(Index(i), s.F()(p.face, k), w[k]);
+  }
+  SparseMatrix P(Index(points.size()), s.num_vertices());
+  P.setFromTriplets(triplets.begin(), triplets.end());
+  return P;
+}
+
+class CorrespondenceMap final : public InputMap {
+ public:
+  CorrespondenceMap(const Surface& a, const Surface& b, const Correspondences& pairs, std::string kind,
+                    Index clamped, const TransportOptions& options)
+      : n_a_(a.num_vertices()), options_(options) {
+    stats_.kind = std::move(kind);
+    stats_.samples = Index(pairs.on_a.size());
+    stats_.clamped = clamped;
+    if (pairs.on_a.empty()) throw InputError(stats_.kind + " map: no correspondences");
+    if (pairs.on_a.size() != pairs.on_b.size())
+      throw InputError(stats_.kind + " map: " + std::to_string(pairs.on_a.size()) + " points on A but " +
+                       std::to_string(pairs.on_b.size()) + " on B");
+    P_a_ = evaluation_matrix(a, pairs.on_a, "A");
+    const SparseMatrix P_b = evaluation_matrix(b, pairs.on_b, "B");
+    P_bt_ = P_b.transpose();
+    // Normal equations of min |P_b z − P_a z_a|² + w zᴴ L M̃⁻¹ L z; SPD since P_b sees the constants.
+    const SparseMatrix K = SparseMatrix(P_bt_ * P_b) + smoothness_term(b, options.smoothness_weight);
+    solver_ = std::make_unique<PositiveDefiniteSolver>(K);
+  }
+
+  Eigen::MatrixXcd transport(const Eigen::MatrixXcd& fields_on_a, TransportStats& stats) const override {
+    check_fields(n_a_, fields_on_a, stats_.kind);
+    stats = stats_;
+    const Eigen::MatrixXcd rhs = P_bt_ * (P_a_ * fields_on_a);
+    Eigen::MatrixXcd z = solve_complex(*solver_, rhs);
+    stats.near_zero = normalize_to_unit(z, options_.near_zero_modulus);
+    return z;
+  }
+
+ private:
+  Index n_a_;
+  TransportOptions options_;
+  TransportStats stats_;
+  SparseMatrix P_a_, P_bt_;
+  std::unique_ptr<PositiveDefiniteSolver> solver_;
+};
+
+}  // namespace
+
+std::unique_ptr<InputMap> make_correspondence_map(const Surface& a, const Surface& b, Correspondences pairs,
+                                                  std::string kind, Index clamped,
+                                                  const TransportOptions& options) {
+  return std::make_unique<CorrespondenceMap>(a, b, pairs, std::move(kind), clamped, options);
+}
+
+Eigen::MatrixXd transport_forms(const Surface& a, const Surface& b, const Eigen::MatrixXd& forms_on_a,
+                                const InputMap& map, TransportStats& stats) {
+  if (forms_on_a.rows() != a.num_edges())
+    throw InputError("transport_forms: forms have " + std::to_string(forms_on_a.rows()) + " rows, but A has " +
+                     std::to_string(a.num_edges()) + " edges");
+  const Eigen::MatrixXcd z_a = periodic_potentials(a, forms_on_a);
+  return decode_forms(b, map.transport(z_a, stats));
+}
+
+}  // namespace homap
