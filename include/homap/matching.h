@@ -38,6 +38,9 @@ struct MatchingResult {
   long long nodes = 0;
   std::optional<MatrixXi> runner_up;      ///< best feasible M̄ ≠ optimum, if found within the gap
   double runner_up_objective = 0;         ///< its objective, or the certified bound best + gap·s if none
+  bool runner_up_proven = false;          ///< runner-up (or "none within the gap") proven, not just found
+  double first_incumbent_objective = 0;   ///< objective of the heuristic start (dive + local search)
+  double unit = 1;                        ///< s = det(G)^{1/n}, the natural cost unit
   double seconds = 0;
 };
 
@@ -49,5 +52,19 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
 double matching_objective(const MatchingProblem& problem, const MatrixXi& cohomology_map);
 /// True iff M̄ Ω_A M̄ᵀ == Ω_B exactly.
 bool is_symplectic(const MatrixXi& cohomology_map, const MatrixXi& omega_a, const MatrixXi& omega_b);
+
+/// The canonical form J = [[0, I_g], [−I_g, 0]] (2g x 2g).
+MatrixXi canonical_symplectic_form(int genus);
+
+/// A synthetic instance for tests and benchmarks: planted symplectic M̄* (a product of random transvections),
+/// G = Qᵀ diag(λ) Q with condition number `condition` and det 1, C = M̄* + E with columns e_j = σ L^{-T} ξ
+/// (G = L Lᵀ, ξ ~ N(0, I), so e_jᵀ G e_j ~ σ² χ²_n). Canonical: Ω_A = Ω_B = J; otherwise Ω = Uᵀ J U with
+/// random unimodular U (different on both sides). Deterministic for a seed.
+struct PlantedMatching {
+  MatchingProblem problem;
+  MatrixXi planted;
+};
+PlantedMatching planted_matching_instance(int genus, double sigma, double condition, bool canonical,
+                                          unsigned long long seed);
 
 }  // namespace homap

@@ -1,0 +1,572 @@
+// Column-wise branch and bound for min Σ_j (m_j − c_j)ᵀ G (m_j − c_j) s.t. M Ω_A Mᵀ = Ω_B.
+// With K = Ω_B⁻¹, T = Ω_A⁻¹ the constraint reads m_iᵀ K m_j = T_ij (i < j): once the columns in F are fixed,
+// every free column lies in an affine sublattice z0_j + L_F, L_F = {z : m_iᵀ K z = 0, i ∈ F}. A node keeps, per
+// free column, the admissible points of its coset sorted by cost up to a frontier (inherited by children by
+// filtering), which gives exact per-column lower bounds; the outer loop deepens the threshold (ISD).
+// Design notes: ../shared/design/exact-solver.md.
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+#include "homap/error.h"
+#include "homap/matching.h"
+#include "matching/lattice.h"
+#include "matching/solver.h"
+
+namespace homap::matching_detail {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr long long kBaseCap = 4096;  // enumeration visits before a list extension is split
+constexpr int kDiveWidth = 32;        // children tried per level by the heuristic dive
+
+struct Candidates {
+  VectorXl z0;              // a point of the coset z0 + L_F
+  std::vector<i64> points;  // admissible coset points, n entries each, sorted by cost
+  std::vector<double> cost;
+  double frontier = 0;      // every admissible point of cost < frontier is listed
+  long long visits = 0;     // size of the last enumeration, to scale the next cap
+  size_t size() const { return cost.size(); }
+  double lower() const { return cost.empty() ? frontier : cost.front(); }
+  const i64* point(size_t e, int n) const { return points.data() + e * n; }
+};
+
+struct Node {
+  std::vector<int> free;          // free columns
+  std::vector<Candidates> cand;   // parallel to free
+  MatrixXl M;                     // fixed columns are valid
+  double cost = 0;                // Σ over fixed columns
+  MatrixXl B, KB;                 // basis of L_F (n x d) and K·B
+  bool reduced = false;           // B LLL-reduced, R and GBt valid
+  Eigen::MatrixXd R, GBt;         // chol(BᵀGB) upper, (G B)ᵀ
+};
+
+i64 gcd_abs(i64 a, i64 b) {
+  a = a < 0 ? -a : a;
+  b = b < 0 ? -b : b;
+  while (b) {
+    const i64 t = a % b;
+    a = b;
+    b = t;
+  }
+  return a;
+}
+
+}  // namespace
+
+class Solver {
+ public:
+  Solver(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C, const MatrixXl& K, const MatrixXl& T,
+         const MatchingOptions& options)
+      : n_(static_cast<int>(G.rows())), G_(G), C_(C), K_(K), T_(T), Kt_(K.transpose()), opt_(options) {
+    Eigen::LLT<Eigen::MatrixXd> llt(G_);
+    double logdet = 0;
+    for (int i = 0; i < n_; ++i) logdet += 2 * std::log(llt.matrixL()(i, i));
+    s_ = std::exp(logdet / n_);
+    ru_gap_ = opt_.runner_up_gap * s_;
+    start_ = std::chrono::steady_clock::now();
+  }
+
+  SolverOutput run() {
+    Node root;
+    for (int j = 0; j < n_; ++j) root.free.push_back(j);
+    root.cand.resize(n_);
+    for (auto& c : root.cand) c.z0 = VectorXl::Zero(n_);
+    root.M = MatrixXl::Zero(n_, n_);
+    root.B = MatrixXl::Identity(n_, n_);
+    root.KB = K_;
+
+    SolverOutput out;
+    // Heuristic start: a lookahead dive with no threshold, then transvection local search.
+    dive_ = true;
+    search(root);
+    dive_ = false;
+    if (!best_) throw NumericalError("matching: no feasible matrix found within the time limit");
+    out.first_incumbent_objective = best_->objective;
+
+    // Iterative slack deepening from the root column bound.
+    double base = 0;
+    for (auto& c : root.cand) base += c.lower();
+    lower_ = std::min(base, best_->objective);
+    bool optimum_proven = false;
+    bool runner_up_proven = false;
+    for (double slack = s_ / 4; !timed_out_; slack *= 2) {
+      level_ = base + slack;
+      search(root);
+      if (timed_out_) break;
+      const double reached = threshold();
+      if (best_->objective < level_ || reached < level_) optimum_proven = true;
+      if (!opt_.runner_up || reached < level_ || (second_ && second_->objective < level_)) runner_up_proven = true;
+      lower_ = optimum_proven ? best_->objective : std::max(lower_, level_);
+      report_progress(true);
+      if (optimum_proven && runner_up_proven) break;
+      if (!std::isfinite(level_)) break;
+    }
+    out.best = best_->M;
+    out.objective = best_->objective;
+    out.lower_bound = optimum_proven ? best_->objective : std::min(lower_, best_->objective);
+    out.optimal = optimum_proven;
+    out.runner_up_proven = runner_up_proven && optimum_proven;
+    if (second_ && second_->objective < best_->objective + ru_gap_) {
+      out.second = second_->M;
+      out.second_objective = second_->objective;
+    } else {
+      out.second_objective = best_->objective + ru_gap_;
+    }
+    out.nodes = nodes_;
+    out.unit = s_;
+    return out;
+  }
+
+ private:
+  struct Solution {
+    MatrixXl M;
+    double objective;
+  };
+
+  int n_;
+  Eigen::MatrixXd G_, C_;
+  MatrixXl K_, T_, Kt_;
+  MatchingOptions opt_;
+  double s_ = 1, ru_gap_ = 0;
+  std::chrono::steady_clock::time_point start_;
+  double last_progress_ = 0;
+  long long ticks_ = 0, nodes_ = 0;
+  bool timed_out_ = false, dive_ = false, found_ = false;
+  double level_ = kInf, lower_ = 0;
+  std::optional<Solution> best_, second_;
+
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+  void report_progress(bool force) {
+    if (!opt_.progress) return;
+    const double t = elapsed();
+    if (!force && t - last_progress_ < 0.5) return;
+    last_progress_ = t;
+    opt_.progress(t, best_ ? best_->objective : kInf, lower_, nodes_);
+  }
+
+  /// Checks the clock now and then; true once the time limit has passed (the dive ignores it until it has
+  /// found a first matrix, unless it takes 10x the limit: then it gives up).
+  bool tick() {
+    if (timed_out_) return true;
+    if (++ticks_ % 64 != 0) return false;
+    const double t = elapsed();
+    if (t > opt_.time_limit && (best_ || t > 10 * opt_.time_limit + 1)) timed_out_ = true;
+    report_progress(false);
+    return timed_out_;
+  }
+
+  double threshold() const {
+    double t = level_;
+    if (best_) {
+      if (opt_.runner_up) {
+        t = std::min(t, best_->objective + ru_gap_);
+        if (second_) t = std::min(t, second_->objective);
+      } else {
+        t = std::min(t, best_->objective);
+      }
+    }
+    return t;
+  }
+
+  double column_cost(int j, const i64* z) const {
+    double total = 0;
+    for (int a = 0; a < n_; ++a) {
+      double row = 0;
+      for (int b = 0; b < n_; ++b) row += G_(a, b) * (static_cast<double>(z[b]) - C_(b, j));
+      total += (static_cast<double>(z[a]) - C_(a, j)) * row;
+    }
+    return total;
+  }
+
+  double objective(const MatrixXl& M) const {
+    double total = 0;
+    for (int j = 0; j < n_; ++j) total += column_cost(j, M.col(j).data());
+    return total;
+  }
+
+  bool satisfies(const MatrixXl& M) const {
+    const MatrixXl KM = multiply(K_, M);
+    return multiply(M.transpose(), KM) == T_;
+  }
+
+  bool admissible(const MatrixXl& KB, const i64* z) const {
+    i64 g = 0;
+    for (Eigen::Index k = 0; k < KB.cols(); ++k) {
+      i128 w = 0;
+      for (int l = 0; l < n_; ++l) w += static_cast<i128>(z[l]) * KB(l, k);
+      g = gcd_abs(g, narrow(w));
+      if (g == 1) return true;
+    }
+    return false;
+  }
+
+  i64 pairing(const VectorXl& kz, const i64* z) const {  // zᵀ K z' with kz = Kᵀ z
+    i128 v = 0;
+    for (int l = 0; l < n_; ++l) v += static_cast<i128>(kz(l)) * z[l];
+    return narrow(v);
+  }
+
+  // ---- incumbents ---------------------------------------------------------------------------------------
+
+  bool insert(const MatrixXl& M, double obj) {
+    if ((best_ && best_->M == M) || (second_ && second_->M == M)) return false;
+    if (!best_ || obj < best_->objective) {
+      second_ = std::move(best_);
+      best_ = Solution{M, obj};
+      return true;
+    }
+    if (!second_ || obj < second_->objective) second_ = Solution{M, obj};
+    return false;
+  }
+
+  void record(const MatrixXl& M) {
+    if (!satisfies(M)) return;  // cannot happen by construction; never keep an unverified matrix
+    if (!insert(M, objective(M))) return;
+    MatrixXl L = M;
+    if (local_search(L) && satisfies(L)) insert(L, objective(L));
+  }
+
+  /// Greedy descent by symplectic transvections M ← M(I + k v vᵀ T) and M ← (I + k u uᵀ K) M,
+  /// v, u ∈ {e_i, e_i ± e_j}, each with its optimal integer k.
+  bool local_search(MatrixXl& M) const {
+    bool any = false;
+    for (int round = 0; round < 100; ++round) {
+      bool improved = false;
+      for (int side = 0; side < 2; ++side) {
+        const Eigen::MatrixXd D = G_ * (M.cast<double>() - C_);  // column j: G (m_j − c_j)
+        const MatrixXl KM = multiply(K_, M);
+        for (int i = 0; i < n_ && !improved; ++i)
+          for (int j = i; j < n_ && !improved; ++j)
+            for (int sign = (i == j ? 1 : -1); sign <= 1 && !improved; sign += 2) {
+              VectorXl a(n_), r(n_);
+              if (side == 0) {  // columns change by k r_j (M v), r = Tᵀ v
+                a = M.col(i);
+                r = T_.row(i).transpose();
+                if (j != i) {
+                  a += sign * M.col(j);
+                  r += sign * T_.row(j).transpose();
+                }
+              } else {  // columns change by k (uᵀ K m_j) u
+                a = VectorXl::Zero(n_);
+                a(i) = 1;
+                r = KM.row(i).transpose();
+                if (j != i) {
+                  a(j) += sign;
+                  r += sign * KM.row(j).transpose();
+                }
+              }
+              if (a.isZero() || r.isZero()) continue;
+              const Eigen::VectorXd ad = a.cast<double>(), rd = r.cast<double>();
+              const double A = ad.dot(G_ * ad) * rd.squaredNorm();
+              const double Bc = ad.dot(D * rd);
+              const double kd = std::round(-Bc / A);
+              if (kd == 0 || std::abs(kd) > 1e6) continue;
+              const double delta = A * kd * kd + 2 * Bc * kd;
+              if (delta >= -1e-9 * (s_ + std::abs(Bc))) continue;
+              const i64 k = static_cast<i64>(kd);
+              for (int c = 0; c < n_; ++c)
+                for (int row = 0; row < n_; ++row)
+                  M(row, c) = narrow(static_cast<i128>(M(row, c)) + static_cast<i128>(k) * r(c) * a(row));
+              improved = any = true;
+            }
+        if (improved) break;
+      }
+      if (!improved) break;
+    }
+    return any;
+  }
+
+  // ---- lattice work at a node ---------------------------------------------------------------------------
+
+  void reduce(Node& node) const {
+    lll_reduce(node.B, G_);
+    node.KB = multiply(K_, node.B);
+    const Eigen::MatrixXd Bd = node.B.cast<double>();
+    const Eigen::MatrixXd GB = G_ * Bd;
+    Eigen::LLT<Eigen::MatrixXd> llt(Bd.transpose() * GB);
+    if (llt.info() != Eigen::Success) throw NumericalError("matching: sublattice Gram matrix is not positive definite");
+    node.R = llt.matrixU();
+    node.GBt = GB.transpose();
+    node.reduced = true;
+    for (size_t i = 0; i < node.free.size(); ++i) {  // recenter z0 near the target (keeps numbers small)
+      auto& c = node.cand[i];
+      const Eigen::VectorXd y = center(node, node.free[i], c.z0);
+      VectorXl shift(y.size());
+      for (Eigen::Index k = 0; k < y.size(); ++k) {
+        if (!(std::abs(y(k)) < 1e9)) throw NumericalError("matching: coset offset out of range");
+        shift(k) = static_cast<i64>(std::round(y(k)));
+      }
+      const VectorXl moved = multiply(node.B, MatrixXl(shift));
+      for (int l = 0; l < n_; ++l) c.z0(l) = narrow(static_cast<i128>(c.z0(l)) + moved(l));
+    }
+  }
+
+  /// y* minimizing (z0 + B y − c_j)ᵀ G (z0 + B y − c_j) over real y.
+  Eigen::VectorXd center(const Node& node, int j, const VectorXl& z0) const {
+    const Eigen::VectorXd u = C_.col(j) - z0.cast<double>();
+    Eigen::VectorXd y = node.GBt * u;
+    node.R.transpose().triangularView<Eigen::Lower>().solveInPlace(y);
+    node.R.triangularView<Eigen::Upper>().solveInPlace(y);
+    return y;
+  }
+
+  /// Appends the admissible coset points with frontier <= cost < radius; false if the enumeration would
+  /// visit more than cap nodes (then nothing changes).
+  bool extend(Node& node, int i, double radius, long long cap) {
+    Candidates& c = node.cand[i];
+    const int j = node.free[i];
+    const int d = static_cast<int>(node.B.cols());
+    const Eigen::VectorXd y = center(node, j, c.z0);
+    const Eigen::VectorXd r = C_.col(j) - c.z0.cast<double>() - node.B.cast<double>() * y;
+    const double residual = std::max(0.0, r.dot(G_ * r));
+    const double ball = radius - residual + 1e-9 * (std::abs(radius) + s_);
+    std::vector<std::pair<double, std::vector<i64>>> fresh;
+    std::vector<i64> z(n_);
+    long long visits = 0;
+    const bool complete = enumerate_ball(
+        node.R, y, ball, cap,
+        [&](const std::vector<i64>& coef) {
+          for (int l = 0; l < n_; ++l) {
+            i128 v = c.z0(l);
+            for (int k = 0; k < d; ++k) v += static_cast<i128>(node.B(l, k)) * coef[k];
+            z[l] = narrow(v);
+          }
+          const double f = column_cost(j, z.data());
+          if (f >= c.frontier && f < radius && admissible(node.KB, z.data())) fresh.emplace_back(f, z);
+        },
+        &visits);
+    if (!complete) return false;
+    std::sort(fresh.begin(), fresh.end());  // by cost, then lexicographically: deterministic
+    for (auto& [f, p] : fresh) {
+      c.cost.push_back(f);
+      c.points.insert(c.points.end(), p.begin(), p.end());
+    }
+    c.frontier = radius;
+    c.visits = visits;
+    return true;
+  }
+
+  /// Completes the list of candidate i below `radius`, or stops once it has `want` entries; an infinite
+  /// radius grows geometrically. With max_splits, gives up after that many oversized enumerations.
+  void ensure(Node& node, int i, double radius, size_t want = SIZE_MAX, int max_splits = INT_MAX) {
+    Candidates& c = node.cand[i];
+    int splits = 0;
+    while (c.frontier < radius && c.size() < want) {
+      if (c.frontier > 1e12 * (s_ + 1)) {  // no admissible point anywhere near: a dead end
+        c.frontier = kInf;
+        return;
+      }
+      const bool grow = want != SIZE_MAX || !std::isfinite(radius);
+      double target = grow ? std::min(radius, std::max(2 * c.frontier, c.frontier + s_ / 2)) : radius;
+      long long cap = std::max(kBaseCap, 4 * c.visits);
+      while (!extend(node, i, target, cap)) {
+        if (++splits > max_splits) return;
+        const double step = (target - c.frontier) / 4;
+        if (step < 1e-9 * (s_ + c.frontier))
+          cap *= 4;
+        else
+          target = c.frontier + step;
+        if (tick()) return;
+      }
+      if (tick()) return;
+    }
+  }
+
+  /// Cheap bound for fixing column p := z: each other column's first compatible listed point.
+  double screen(const Node& node, int p, size_t e, double thr) const {
+    const Candidates& cp = node.cand[p];
+    const i64* z = cp.point(e, n_);
+    VectorXl kz(n_);
+    for (int l = 0; l < n_; ++l) {
+      i128 v = 0;
+      for (int a = 0; a < n_; ++a) v += static_cast<i128>(z[a]) * K_(a, l);
+      kz(l) = narrow(v);
+    }
+    double bound = node.cost + cp.cost[e];
+    for (size_t k = 0; k < node.free.size(); ++k) {
+      if (static_cast<int>(k) == p) continue;
+      const Candidates& ck = node.cand[k];
+      const i64 t = T_(node.free[p], node.free[k]);
+      double lb = ck.frontier;
+      for (size_t q = 0; q < ck.size(); ++q)
+        if (pairing(kz, ck.point(q, n_)) == t) {
+          lb = ck.cost[q];
+          break;
+        }
+      bound += lb;
+      if (bound >= thr) return kInf;
+    }
+    return bound;
+  }
+
+  Node make_child(const Node& node, int p, size_t e) const {
+    const int d = static_cast<int>(node.B.cols());
+    const i64* z = node.cand[p].point(e, n_);
+    // w = zᵀ K B has gcd 1 (admissibility); Euclid by unimodular column operations V gives wᵀV = ±e_a.
+    std::vector<i64> w(d);
+    for (int k = 0; k < d; ++k) {
+      i128 v = 0;
+      for (int l = 0; l < n_; ++l) v += static_cast<i128>(z[l]) * node.KB(l, k);
+      w[k] = narrow(v);
+    }
+    MatrixXl V = MatrixXl::Identity(d, d);
+    int a = -1;
+    for (;;) {
+      a = -1;
+      for (int k = 0; k < d; ++k)
+        if (w[k] != 0 && (a < 0 || std::llabs(w[k]) < std::llabs(w[a]))) a = k;
+      bool single = true;
+      for (int k = 0; k < d; ++k) {
+        if (k == a || w[k] == 0) continue;
+        const i64 q = w[k] / w[a];
+        w[k] -= q * w[a];
+        for (int r = 0; r < d; ++r) V(r, k) = narrow(static_cast<i128>(V(r, k)) - static_cast<i128>(q) * V(r, a));
+        if (w[k] != 0) single = false;
+      }
+      if (single) break;
+    }
+    if (a < 0 || std::llabs(w[a]) != 1) throw NumericalError("matching: inadmissible branching candidate");
+    MatrixXl others(d, d - 1);
+    for (int k = 0, o = 0; k < d; ++k)
+      if (k != a) others.col(o++) = V.col(k);
+    const VectorXl x = V.col(a) * w[a];
+    const VectorXl Bx = multiply(node.B, MatrixXl(x));
+
+    Node child;
+    child.M = node.M;
+    const int jp = node.free[p];
+    for (int l = 0; l < n_; ++l) child.M(l, jp) = z[l];
+    child.cost = node.cost + node.cand[p].cost[e];
+    child.B = multiply(node.B, others);
+    child.KB = multiply(node.KB, others);
+    VectorXl kz(n_);
+    for (int l = 0; l < n_; ++l) {
+      i128 v = 0;
+      for (int r = 0; r < n_; ++r) v += static_cast<i128>(z[r]) * K_(r, l);
+      kz(l) = narrow(v);
+    }
+    for (size_t k = 0; k < node.free.size(); ++k) {
+      if (static_cast<int>(k) == p) continue;
+      const Candidates& ck = node.cand[k];
+      const int jk = node.free[k];
+      const i64 t = T_(jp, jk);
+      Candidates nc;
+      const i64 lift = narrow(static_cast<i128>(t) - pairing(kz, ck.z0.data()));
+      nc.z0.resize(n_);
+      for (int l = 0; l < n_; ++l) nc.z0(l) = narrow(static_cast<i128>(ck.z0(l)) + static_cast<i128>(lift) * Bx(l));
+      for (size_t q = 0; q < ck.size(); ++q) {
+        const i64* zq = ck.point(q, n_);
+        if (pairing(kz, zq) != t || !admissible(child.KB, zq)) continue;
+        nc.cost.push_back(ck.cost[q]);
+        nc.points.insert(nc.points.end(), zq, zq + n_);
+      }
+      nc.frontier = ck.frontier;
+      nc.visits = ck.visits;
+      child.free.push_back(jk);
+      child.cand.push_back(std::move(nc));
+    }
+    return child;
+  }
+
+  // ---- depth-first search -------------------------------------------------------------------------------
+
+  void search(Node& node) {
+    ++nodes_;
+    if (tick()) return;
+    const int r = static_cast<int>(node.free.size());
+    const double thr = threshold();
+    double total = node.cost;
+    for (auto& c : node.cand) total += c.lower();
+    if (total >= thr) return;
+    if (!node.reduced) reduce(node);
+    for (int i = 0; i < r; ++i) {  // every column needs a candidate (else its bound is the frontier)
+      Candidates& c = node.cand[i];
+      if (!c.cost.empty()) continue;
+      const double before = c.lower();
+      ensure(node, i, thr - (total - before), 1);
+      if (timed_out_) return;
+      total += c.lower() - before;
+      if (total >= thr) return;
+    }
+
+    if (r == 1) {  // a line of solutions: every coset point satisfies all constraints
+      Candidates& c = node.cand[0];
+      if (!dive_) ensure(node, 0, thr - node.cost);
+      for (size_t e = 0; e < c.size() && !timed_out_; ++e) {
+        if (node.cost + c.cost[e] >= threshold()) break;
+        for (int l = 0; l < n_; ++l) node.M(l, node.free[0]) = c.point(e, n_)[l];
+        record(node.M);
+        if (dive_) {
+          found_ = true;
+          return;
+        }
+      }
+      return;
+    }
+
+    // Branching column: fewest candidates within its budget (forced columns first), ties → most confident.
+    int p = 0;
+    double best_count = kInf, best_gap = -kInf;
+    for (int i = 0; i < r; ++i) {
+      Candidates& c = node.cand[i];
+      double count;
+      if (dive_) {
+        ensure(node, i, kInf, 2);
+        count = 0;
+      } else {
+        const double budget = thr - (total - c.lower());
+        ensure(node, i, budget, SIZE_MAX, 2);
+        count = static_cast<double>(std::lower_bound(c.cost.begin(), c.cost.end(), budget) - c.cost.begin());
+        if (c.frontier < budget) count += 1e9;  // incomplete: at least this many
+      }
+      if (timed_out_) return;
+      const double gap = c.size() >= 2 ? c.cost[1] - c.cost[0] : (c.frontier - c.lower());
+      if (count < best_count || (count == best_count && gap > best_gap)) {
+        p = i;
+        best_count = count;
+        best_gap = gap;
+      }
+    }
+
+    Candidates& cp = node.cand[p];
+    const double rest = total - node.cost - cp.lower();  // Σ_{k≠p} LB_k
+    if (dive_)
+      ensure(node, p, kInf, kDiveWidth);
+    else
+      ensure(node, p, thr - node.cost - rest);
+    if (timed_out_) return;
+    const size_t limit = dive_ ? std::min<size_t>(kDiveWidth, cp.size()) : cp.size();
+    std::vector<std::pair<double, size_t>> children;
+    for (size_t e = 0; e < limit; ++e) {
+      if (node.cost + cp.cost[e] + rest >= thr) break;
+      const double b = screen(node, p, e, thr);
+      if (b < thr) children.emplace_back(b, e);
+      if (tick()) return;
+    }
+    std::stable_sort(children.begin(), children.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [b, e] : children) {
+      if (b >= threshold()) continue;
+      Node child = make_child(node, p, e);
+      search(child);
+      if (timed_out_ || (dive_ && found_)) return;
+    }
+  }
+};
+
+SolverOutput solve_exact(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C, const MatrixXl& K, const MatrixXl& T,
+                         const MatchingOptions& options) {
+  Solver solver(G, C, K, T, options);
+  return solver.run();
+}
+
+}  // namespace homap::matching_detail
