@@ -39,6 +39,8 @@ struct ReportInputs {
 /// consecutive loop vertices not adjacent, sample or potential sizes wrong, non-finite values).
 void write_report_html(const std::string& path, const ReportInputs& inputs);
 void write_report_html(std::ostream& out, const ReportInputs& inputs);
+/// The checks write_report_html makes, alone (throws the same InputError).
+void check_report_inputs(const ReportInputs& inputs);
 
 /// The bundled viewer script embedded in every report (three.js + OrbitControls + homap's viewer).
 std::string_view report_viewer_script();
@@ -57,7 +59,8 @@ void write_cycles_ply(const std::string& path, const Surface& surface,
 using VertexField = std::pair<std::string, Eigen::VectorXd>;
 
 /// The mesh as binary little-endian PLY with one float vertex property per field (after x y z) and faces as
-/// `list uchar int vertex_indices`. Field names must be non-empty [A-Za-z0-9_], unique and not x, y or z.
+/// `list uchar int vertex_indices`. Field names must be non-empty [A-Za-z0-9_], unique and not x, y or z;
+/// values may be NaN (undefined), not infinite.
 void write_mesh_with_scalars_ply(const std::string& path, const Surface& surface,
                                  const std::vector<VertexField>& fields);
 

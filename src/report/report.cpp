@@ -252,6 +252,8 @@ std::string html_escape(const std::string& text) {
 
 }  // namespace
 
+void check_report_inputs(const ReportInputs& inputs) { validate(inputs); }
+
 void write_report_html(std::ostream& out, const ReportInputs& in) {
   validate(in);
   const int g = in.result["genus"].get<int>();

@@ -1,0 +1,126 @@
+// homap view RESULT.json A_MESH B_MESH -o report.html [--image-cycles FILE] [--potentials] [--export PREFIX]:
+// the interactive HTML report of a result (and viewer exports), without rerunning the inference.
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "homap/error.h"
+#include "homap/harmonic.h"
+#include "homap/homology.h"
+#include "homap/io.h"
+#include "homap/report.h"
+
+namespace homap::cli {
+namespace {
+
+struct ViewArgs {
+  std::string result, mesh_a, mesh_b, output, image_cycles, title, export_prefix;
+  bool potentials = false;
+};
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read " + path);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path + ": not valid JSON: " + e.what());
+  }
+}
+
+MatrixXi int_matrix(const nlohmann::json& m) {
+  const Index n = Index(m.size());
+  MatrixXi out(n, n);
+  for (Index i = 0; i < n; ++i)
+    for (Index j = 0; j < n; ++j) out(i, j) = m[i][j].get<int>();
+  return out;
+}
+
+/// φ of the harmonic forms dual to `loops` (A), or of the harmonic forms in the classes `classes` columns (B).
+Eigen::MatrixXd harmonic_potentials(const Surface& s, const std::vector<std::vector<Index>>& loops,
+                                    const MatrixXi* classes) {
+  const HomologyBasis basis = basis_from_vertex_loops(s, loops);
+  Eigen::MatrixXd forms = harmonic_basis(s, basis).forms;
+  if (classes) forms = forms * classes->cast<double>();
+  return integrate_potentials(s, forms, loops.empty() ? 0 : loops[0][0]);
+}
+
+std::vector<VertexField> potential_fields(const Eigen::MatrixXd& phi) {
+  std::vector<VertexField> fields;
+  for (Eigen::Index j = 0; j < phi.cols(); ++j)
+    fields.emplace_back(fmt::format("phi_{}", j + 1), phi.col(j).array() - phi.col(j).array().floor());
+  return fields;
+}
+
+int run(const ViewArgs& args) {
+  const Surface a = read_surface(args.mesh_a), b = read_surface(args.mesh_b);
+  ReportInputs in;
+  in.a = &a;
+  in.b = &b;
+  in.result = read_json(args.result);
+  in.result_source = args.result;
+  in.title = args.title;
+  if (!args.image_cycles.empty()) in.image_cycles_b = read_vertex_loops(args.image_cycles);
+  if (args.potentials) {
+    // Validate first, so a result that does not fit the meshes fails with the report's message.
+    check_report_inputs(in);
+    const auto& r = in.result;
+    const auto loops_a = r["basis_a"].get<std::vector<std::vector<Index>>>();
+    const auto loops_b = r["basis_b"].get<std::vector<std::vector<Index>>>();
+    const MatrixXi cohomology = r.contains("cohomology_map")
+                                    ? int_matrix(r["cohomology_map"])
+                                    : MatrixXi(unimodular_inverse(int_matrix(r["homology_map"])).transpose());
+    in.potentials_a = harmonic_potentials(a, loops_a, nullptr);
+    in.potentials_b = harmonic_potentials(b, loops_b, &cohomology);
+  }
+  write_report_html(args.output, in);
+  std::cout << "report: " << args.output << "\n";
+  if (!args.export_prefix.empty()) {
+    const auto& r = in.result;
+    const auto cycles_a = r["basis_a"].get<std::vector<std::vector<Index>>>();
+    const auto cycles_b =
+        in.image_cycles_b.empty() ? r["basis_b"].get<std::vector<std::vector<Index>>>() : in.image_cycles_b;
+    const std::string& p = args.export_prefix;
+    std::vector<std::string> written = {p + ".cycles_a.obj", p + ".cycles_a.ply", p + ".cycles_b.obj",
+                                        p + ".cycles_b.ply"};
+    write_cycles_obj(written[0], a, cycles_a);
+    write_cycles_ply(written[1], a, cycles_a);
+    write_cycles_obj(written[2], b, cycles_b);
+    write_cycles_ply(written[3], b, cycles_b);
+    if (in.potentials_a.size()) {
+      written.push_back(p + ".a.ply");
+      written.push_back(p + ".b.ply");
+      write_mesh_with_scalars_ply(written[4], a, potential_fields(in.potentials_a));
+      write_mesh_with_scalars_ply(written[5], b, potential_fields(in.potentials_b));
+    }
+    for (const auto& f : written) std::cout << "export: " << f << "\n";
+  }
+  return 0;
+}
+
+const Registration registration{Command{
+    "view", "interactive HTML report of a result.json (A and B side by side, cycles, matrices) and viewer exports",
+    [](CLI::App& sub) {
+      auto args = std::make_shared<ViewArgs>();
+      sub.add_option("RESULT", args->result, "result.json of homap infer")->required()->check(CLI::ExistingFile);
+      sub.add_option("A_MESH", args->mesh_a, "surface A the result was computed on")->required()->check(CLI::ExistingFile);
+      sub.add_option("B_MESH", args->mesh_b, "surface B")->required()->check(CLI::ExistingFile);
+      sub.add_option("-o,--output", args->output, "the report (one self-contained HTML file)")->required();
+      sub.add_option("--image-cycles", args->image_cycles,
+                     "loops file on B: per basis cycle a_j of A a loop in the class f_*[a_j] (default: show B's basis "
+                     "and read the images out of the matrix)")
+          ->check(CLI::ExistingFile);
+      sub.add_flag("--potentials", args->potentials,
+                   "show periodic potentials: of A's harmonic basis, and on B of the harmonic forms in the classes "
+                   "M\u0304 e_j the result predicts (the transported fields come with homap infer --report)");
+      sub.add_option("--title", args->title, "page title (default: 'homap: A -> B')");
+      sub.add_option("--export", args->export_prefix,
+                     "also write PREFIX.cycles_{a,b}.{obj,ply} (polylines; B: image cycles or B's basis) and with "
+                     "--potentials PREFIX.{a,b}.ply (mesh + per-vertex phi_j in turns, fractional part)");
+      return [args] { return run(*args); };
+    }}};
+
+}  // namespace
+}  // namespace homap::cli

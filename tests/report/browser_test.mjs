@@ -1,0 +1,262 @@
+// Browser test of the HTML report: headless Debian Chromium driven by playwright-core opens reports of a
+// generated example and checks what a user would see: both canvases rendered, one cycle object per basis
+// cycle on each side, the matrix panel showing result.json's numbers, the potentials and camera-link controls
+// working. Screenshots go to OUT_DIR.
+//
+// usage: node browser_test.mjs --homap HOMAP --out OUT_DIR --viewer-build DIR --viewer-source DIR [--infer]
+//   --viewer-build: where CMake ran `npm ci` (playwright-core is installed there if missing)
+//   --infer: test the report of `homap example` + `homap infer --report` instead of hand-made results
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import { createRequire } from 'node:module';
+import os from 'node:os';
+import path from 'node:path';
+
+const args = {};
+for (let i = 2; i < process.argv.length; ++i) {
+  const key = process.argv[i].replace(/^--/, '');
+  if (key === 'infer') args.infer = true;
+  else args[key] = process.argv[++i];
+}
+for (const key of ['homap', 'out', 'viewer-build', 'viewer-source'])
+  if (!args[key]) { console.error(`missing --${key}`); process.exit(2); }
+
+const chromiumPath = '/usr/bin/chromium';
+if (!fs.existsSync(chromiumPath)) { console.error(`${chromiumPath} not found (Debian package chromium)`); process.exit(1); }
+
+// playwright-core from the committed lockfile (installed by the build; reinstalled here if it is missing).
+const viewerBuild = path.resolve(args['viewer-build']);
+if (!fs.existsSync(path.join(viewerBuild, 'node_modules', 'playwright-core'))) {
+  fs.mkdirSync(viewerBuild, { recursive: true });
+  for (const f of ['package.json', 'package-lock.json']) fs.copyFileSync(path.join(args['viewer-source'], f), path.join(viewerBuild, f));
+  execFileSync('npm', ['ci', '--no-audit', '--no-fund', '--loglevel=error'], { cwd: viewerBuild, stdio: 'inherit' });
+}
+const { chromium } = createRequire(path.join(viewerBuild, 'node_modules', 'noop.js'))('playwright-core');
+
+const out = path.resolve(args.out);
+fs.rmSync(out, { recursive: true, force: true });
+fs.mkdirSync(out, { recursive: true });
+const homap = (...a) => execFileSync(args.homap, a, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
+
+let failures = 0;
+function check(ok, message) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${message}`);
+  if (!ok) failures += 1;
+}
+const equalMatrix = (x, y) => JSON.stringify(x) === JSON.stringify(y);
+
+// ---------------------------------------------------------------------------------------------- inputs
+/// B: A re-embedded (bent, stretched, turned) with A's connectivity, so the identity is the true homology map.
+function deformObj(src, dst) {
+  const lines = fs.readFileSync(src, 'utf8').split('\n').map((line) => {
+    if (!line.startsWith('v ')) return line;
+    const [x, y, z] = line.slice(2).trim().split(/\s+/).map(Number);
+    const a = 0.35 * x;
+    return `v ${1.3 * (x * Math.cos(a) - z * Math.sin(a))} ${0.8 * y + 0.15 * x * x} ${x * Math.sin(a) + z * Math.cos(a)}`;
+  });
+  fs.writeFileSync(dst, lines.join('\n'));
+}
+
+function handMadeCase() {
+  const meshA = path.join(out, 'A.obj'), meshB = path.join(out, 'B.obj');
+  homap('generate', '--genus', '2', '--vertices', '4000', '-o', meshA);
+  deformObj(meshA, meshB);
+  const basisJson = path.join(out, 'basis_a.json');
+  homap('basis', meshA, '-q', '-o', basisJson);
+  const basis = JSON.parse(fs.readFileSync(basisJson, 'utf8'));
+  const n = basis.basis.length;
+  const I = Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => (i === j ? 1 : 0)));
+  const C = I.map((row, i) => row.map((x, j) => x + 0.01 * Math.sin(7 * i + 3 * j)));
+  const result = {
+    genus: basis.genus, homology_map: I, cohomology_map: I,
+    intersection_form_a: basis.intersection_form, intersection_form_b: basis.intersection_form,
+    basis_a: basis.basis, basis_b: basis.basis, unconstrained_cohomology_map: C,
+    objective: 0.0042, lower_bound: 0.0042, status: 'optimal',
+    runner_up: { cohomology_map: I.map((row, i) => row.map((x, j) => x + (i === 0 && j === 1 ? 1 : 0))), objective: 2.75 },
+    map: { kind: 'v2v', samples: 4000, clamped: 0 },
+    timings: { load: 0.01, basis: 0.02, harmonic: 0.03, transport: 0.04, solve: 0.001, total: 0.1 },
+  };
+  const resultPath = path.join(out, 'result.json');
+  fs.writeFileSync(resultPath, JSON.stringify(result, null, 1));
+  const loopsB = path.join(out, 'image_cycles_b.txt');
+  fs.writeFileSync(loopsB, basis.basis.map((l) => l.join(' ')).join('\n') + '\n');
+  homap('view', resultPath, meshA, meshB, '-o', path.join(out, 'report_images.html'), '--image-cycles', loopsB,
+    '--potentials', '--export', path.join(out, 'export'));
+  homap('view', resultPath, meshA, meshB, '-o', path.join(out, 'report_basis.html'));
+  return [
+    { name: 'report_images', result, imageCycles: true, potentials: true },
+    { name: 'report_basis', result, imageCycles: false, potentials: false },
+  ];
+}
+
+function inferCase() {
+  const dir = path.join(out, 'example');
+  homap('example', '--out', dir);
+  const files = fs.readdirSync(dir);
+  const pick = (re) => path.join(dir, files.find((f) => re.test(f)));
+  const cmd = JSON.parse(fs.readFileSync(path.join(dir, 'example.json'), 'utf8'));
+  execFileSync(args.homap, [...cmd.infer_args, '-o', path.join(out, 'result.json'), '--report', path.join(out, 'report_infer.html')],
+    { cwd: dir, stdio: ['ignore', 'inherit', 'inherit'] });
+  void pick;
+  const result = JSON.parse(fs.readFileSync(path.join(out, 'result.json'), 'utf8'));
+  return [{ name: 'report_infer', result, imageCycles: null, potentials: true }];
+}
+
+// ---------------------------------------------------------------------------------------------- browser
+/// Pixel statistics of a WebGL canvas: fraction not equal to the background and fraction close to a palette color.
+function canvasStats(id) {
+  const src = document.getElementById(id);
+  const c = document.createElement('canvas');
+  c.width = src.width; c.height = src.height;
+  const ctx = c.getContext('2d');
+  ctx.drawImage(src, 0, 0);
+  const d = ctx.getImageData(0, 0, c.width, c.height).data;
+  const bg = [245, 245, 243], palette = window.homapViewer.meta.palette;
+  let foreground = 0, cycle = 0, dark = 0, hash = 0;
+  for (let i = 0; i < d.length; i += 4) {
+    const r = d[i], g = d[i + 1], b = d[i + 2];
+    hash = (hash * 31 + r * 3 + g * 5 + b * 7) >>> 0;
+    if (Math.abs(r - bg[0]) + Math.abs(g - bg[1]) + Math.abs(b - bg[2]) > 6) foreground += 1;
+    if (r + g + b < 90) dark += 1;
+    for (const p of palette) if (Math.abs(r - p[0]) + Math.abs(g - p[1]) + Math.abs(b - p[2]) < 40) { cycle += 1; break; }
+  }
+  const total = d.length / 4;
+  return { width: c.width, height: c.height, foreground: foreground / total, cycle: cycle / total, dark: dark / total, hash };
+}
+
+async function settle(page) {  // wait until both views have rendered the latest change
+  const before = await page.evaluate(() => window.homapViewer.viewList.map((v) => v.renderCount));
+  await page.waitForFunction((b) => window.homapViewer.viewList.every((v, i) => v.renderCount > b[i] || !v.pending), before);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+async function testReport(browser, c) {
+  const file = path.join(out, `${c.name}.html`);
+  const size = fs.statSync(file).size;
+  console.log(`-- ${c.name}: ${(size / 1e6).toFixed(2)} MB`);
+  const page = await browser.newPage({ viewport: { width: 1500, height: 800 } });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  const requests = [];
+  page.on('request', (r) => { if (!r.url().startsWith('file:') && !r.url().startsWith('data:')) requests.push(r.url()); });
+  const t0 = Date.now();
+  await page.goto('file://' + file);
+  await page.waitForFunction(() => window.homapViewer && window.homapViewer.ready, null, { timeout: 60000 });
+  console.log(`   ready after ${Date.now() - t0} ms`);
+  check(errors.length === 0, `no page errors ${errors.join(' | ')}`);
+  check(requests.length === 0, `no network requests ${requests.join(' ')}`);
+  const n = 2 * c.result.genus;
+
+  for (const side of ['a', 'b']) {
+    const s = await page.evaluate(canvasStats, `canvas-${side}`);
+    check(s.width > 100 && s.height > 100, `canvas ${side} has a size (${s.width} x ${s.height})`);
+    check(s.foreground > 0.05, `canvas ${side} shows the surface (${(100 * s.foreground).toFixed(1)}% non-background)`);
+    check(s.cycle > 0.001, `canvas ${side} shows colored cycles (${(100 * s.cycle).toFixed(2)}% palette pixels)`);
+    const count = await page.evaluate((sd) => window.homapViewer.cycleCount(sd), side);
+    check(count === n, `${n} cycle objects on ${side.toUpperCase()} (found ${count})`);
+  }
+
+  // The panel shows the numbers of result.json.
+  const tableOf = (id) => page.evaluate((tid) => {
+    const t = document.getElementById(tid);
+    return t ? [...t.querySelectorAll('tr')].slice(1).map((tr) => [...tr.querySelectorAll('td')].map((td) => ({ text: td.textContent, value: td.dataset.value }))) : null;
+  }, id);
+  for (const key of ['homology_map', 'cohomology_map', 'intersection_form_a', 'intersection_form_b']) {
+    const t = await tableOf(`matrix-${key}`);
+    check(t && equalMatrix(t.map((r) => r.map((x) => Number(x.text))), c.result[key]), `panel ${key} = result.json ${JSON.stringify(c.result[key])}`);
+  }
+  const u = await tableOf('matrix-unconstrained_cohomology_map');
+  check(u && equalMatrix(u.map((r) => r.map((x) => Number(x.value))), c.result.unconstrained_cohomology_map) &&
+        u.every((r, i) => r.every((x, j) => Math.abs(Number(x.text) - c.result.unconstrained_cohomology_map[i][j]) <= 5e-4)),
+  'panel unconstrained solution = result.json');
+  const solver = await page.evaluate(() => Object.fromEntries([...document.querySelectorAll('#solver td[data-key]')].map((td) => [td.dataset.key, td.textContent])));
+  check(solver.status === c.result.status, `panel status ${solver.status}`);
+  check(Math.abs(Number(solver.objective) - c.result.objective) <= 1e-5 * Math.max(1, Math.abs(c.result.objective)), `panel objective ${solver.objective}`);
+  if (c.result.runner_up) {
+    check(Math.abs(Number(solver['runner_up objective']) - c.result.runner_up.objective) <= 1e-5 * Math.max(1, c.result.runner_up.objective), `panel runner-up objective ${solver['runner_up objective']}`);
+    const r = await tableOf('matrix-runner_up');
+    check(r && equalMatrix(r.map((row) => row.map((x) => Number(x.text))), c.result.runner_up.cohomology_map), 'panel runner-up matrix = result.json');
+  }
+  const timings = await page.evaluate(() => document.querySelectorAll('#timings tr').length);
+  check(timings === Object.keys(c.result.timings).length, `panel timings (${timings} rows)`);
+
+  const imageMode = await page.evaluate(() => !!window.homapViewer.meta.image_cycles_b);
+  if (c.imageCycles !== null) check(imageMode === c.imageCycles, `image cycles ${c.imageCycles ? 'shown' : 'absent'} on B`);
+  if (!imageMode) {
+    const readouts = await page.evaluate(() => [...document.querySelectorAll('#legend-b .readout')].map((e) => e.textContent));
+    check(readouts.length === n, `legend reads out f_*[a_j] for all ${n} cycles: ${readouts.join('; ')}`);
+    const dashed = await page.evaluate(() => window.homapViewer.views.b.cycleGroup.children.every((l) => l.material.dashed));
+    check(dashed, "B's own basis cycles are dashed");
+  }
+  await page.screenshot({ path: path.join(out, `${c.name}.png`) });
+
+  // Potentials: isolines darken pixels; cycles toggle off.
+  if (c.potentials) {
+    const before = await page.evaluate(canvasStats, 'canvas-a');
+    await page.evaluate(() => window.homapViewer.setPotentials('isolines', 0, 8));
+    await settle(page);
+    const iso = await page.evaluate(canvasStats, 'canvas-a');
+    check(iso.hash !== before.hash && iso.dark > before.dark, `isolines drawn on A (dark pixels ${(100 * before.dark).toFixed(2)}% -> ${(100 * iso.dark).toFixed(2)}%)`);
+    const isoB = await page.evaluate(canvasStats, 'canvas-b');
+    check(isoB.dark > 0.002, `isolines drawn on B (${(100 * isoB.dark).toFixed(2)}% dark)`);
+    await page.screenshot({ path: path.join(out, `${c.name}_isolines.png`) });
+    await page.evaluate(() => window.homapViewer.setPotentials('color', 1));
+    await settle(page);
+    await page.screenshot({ path: path.join(out, `${c.name}_color.png`) });
+    await page.evaluate(() => window.homapViewer.setPotentials('off'));
+  }
+  await page.evaluate(() => window.homapViewer.setCyclesVisible(false));
+  await settle(page);
+  check((await page.evaluate(() => window.homapViewer.cycleCount('a'))) === 0, 'cycles toggle off');
+  const noCycles = await page.evaluate(canvasStats, 'canvas-a');
+  await page.evaluate(() => window.homapViewer.setCyclesVisible(true));
+
+  // Mouse drag on A rotates A and, linked, B to the same camera.
+  const box = await page.locator('#canvas-a').boundingBox();
+  const camBefore = await page.evaluate(() => window.homapViewer.views.b.camera.position.toArray());
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2 + 40, { steps: 8 });
+  await page.mouse.up();
+  await settle(page);
+  const cams = await page.evaluate(() => ['a', 'b'].map((s) => window.homapViewer.views[s].camera.position.toArray()));
+  const moved = Math.hypot(...cams[1].map((x, i) => x - camBefore[i]));
+  const linked = Math.hypot(...cams[0].map((x, i) => x - cams[1][i]));
+  check(moved > 0.1 && linked < 1e-9, `drag on A rotates both linked cameras (moved ${moved.toFixed(3)}, mismatch ${linked.toExponential(1)})`);
+  await page.click('#link-cameras');
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 - 100, box.y + box.height / 2, { steps: 8 });
+  await page.mouse.up();
+  await settle(page);
+  const cams2 = await page.evaluate(() => ['a', 'b'].map((s) => window.homapViewer.views[s].camera.position.toArray()));
+  check(Math.hypot(...cams2[1].map((x, i) => x - cams[1][i])) < 1e-9 && Math.hypot(...cams2[0].map((x, i) => x - cams[0][i])) > 0.1,
+    'unlinked: drag on A leaves B');
+  await page.mouse.wheel(0, -400);  // zoom with the wheel over A
+  await settle(page);
+  const zoomed = await page.evaluate(() => window.homapViewer.views.a.camera.position.length());
+  check(zoomed < Math.hypot(...cams2[0]) - 1e-3, `wheel zooms A (${Math.hypot(...cams2[0]).toFixed(3)} -> ${zoomed.toFixed(3)})`);
+  void noCycles;
+  await page.close();
+}
+
+const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'homap-chromium-'));
+let browser;
+try {
+  const cases = args.infer ? inferCase() : handMadeCase();
+  browser = await chromium.launchPersistentContext(userDataDir, {
+    executablePath: chromiumPath, headless: true,
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  });
+  for (const c of cases) await testReport(browser, c);
+} catch (e) {
+  console.error(e);
+  failures += 1;
+} finally {
+  if (browser) await browser.close();
+  fs.rmSync(userDataDir, { recursive: true, force: true });
+}
+console.log(failures ? `${failures} check(s) failed; screenshots in ${out}` : `all checks passed; screenshots in ${out}`);
+process.exit(failures ? 1 : 0);
