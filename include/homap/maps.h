@@ -57,8 +57,9 @@ struct Correspondences {
 };
 
 struct TransportOptions {
-  /// w in Σ|P_b z − P_a z_a|² + w zᴴ L M⁻¹ L z (L cotan Laplacian, M lumped mass of B with B scaled to unit
-  /// total area, so w does not depend on the mesh's units).
+  /// w in Σ|P_b z − P_a z_a|² + w zᴴ L M̃⁻¹ L z (L cotan Laplacian of B, M̃ = M / mean(M) its lumped mass in
+  /// units where the average vertex area is 1, so w depends neither on the mesh's units nor on its resolution
+  /// relative to the per-sample fitting terms).
   double smoothness_weight = 1e-3;
   /// A transported value with |z| below this is "near zero": not normalized (point maps) or filled (operator
   /// maps). Inputs are unit-modulus, so transported values are weighted averages of modulus ≤ 1.

@@ -212,7 +212,7 @@ RigidTransform rigid_alignment(const Surface& a, const Surface& b, const Corresp
   }
   const Eigen::Matrix4d T = Eigen::umeyama(src, dst, with_scale);
   RigidTransform result;
-  result.scale = T.block<3, 3>(0, 0).col(0).norm();
+  result.scale = with_scale ? T.block<3, 3>(0, 0).col(0).norm() : 1.0;
   result.rotation = T.block<3, 3>(0, 0) / result.scale;
   result.translation = T.block<3, 1>(0, 3);
   double sum2 = 0;

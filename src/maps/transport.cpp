@@ -15,12 +15,14 @@ SparseMatrix smoothness_term(const Surface& b, double weight) {
   if (!(weight > 0) || !std::isfinite(weight))
     throw InputError("smoothness weight must be positive and finite, got " + std::to_string(weight));
   const SparseMatrix L = cotan_laplacian(b);
-  Eigen::VectorXd m = lumped_mass(b);
-  const double area = m.sum();
+  const Eigen::VectorXd m = lumped_mass(b);
+  // M̃ = M / mean(M): B in units where the average vertex area is 1, so w neither depends on the mesh's units
+  // nor on its resolution relative to the per-sample fitting terms.
+  const double mean = m.mean();
   // A vertex whose faces all have zero area would make M⁻¹ infinite; give it a tiny share instead.
-  const double floor = 1e-12 * area / double(m.size());
+  const double floor = 1e-12 * mean;
   Eigen::VectorXd inverse_mass(m.size());
-  for (Index v = 0; v < Index(m.size()); ++v) inverse_mass[v] = weight * area / std::max(m[v], floor);
+  for (Index v = 0; v < Index(m.size()); ++v) inverse_mass[v] = weight * mean / std::max(m[v], floor);
   return SparseMatrix(L * inverse_mass.asDiagonal() * L);
 }
 
