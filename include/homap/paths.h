@@ -23,6 +23,12 @@ namespace homap {
 /// to itself of length zero).
 using Path = std::vector<Index>;
 
+/// Work counters of the searches (for benchmarks and diagnostics).
+struct LoopSearchStats {
+  std::size_t searches = 0;  ///< covering-graph searches run (one per start vertex)
+  std::size_t states = 0;    ///< covering-graph states created, summed over searches
+};
+
 struct LoopSearchOptions {
   /// Used only when no start vertex is prescribed. Every loop in a class h != 0 crosses the support of some
   /// η_k, so it passes through a vertex of a vertex cover of that support: searching from all of them
@@ -33,6 +39,8 @@ struct LoopSearchOptions {
   /// Budget of covering-graph states settled per search; exceeding it throws NumericalError instead of
   /// exhausting memory (each state costs about 40 bytes).
   std::size_t max_states = 20'000'000;
+  /// When set, the searches add their work counters here.
+  LoopSearchStats* stats = nullptr;
 };
 
 /// The integer data the searches use: Poincaré duals of the basis loops and the intersection form.

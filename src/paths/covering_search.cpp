@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <bit>
 #include <queue>
 #include <unordered_map>
 
@@ -21,12 +22,14 @@ SurfaceGraph::SurfaceGraph(const Surface& s) {
   for (Index e = 0; e < s.num_edges(); ++e) edge_length[e] = s.edge_length(e);
 }
 
-std::vector<double> surface_distances(const Surface& s, const SurfaceGraph& graph, Index source) {
+std::vector<double> surface_distances(const Surface& s, const SurfaceGraph& graph, const std::vector<Index>& sources) {
   std::vector<double> dist(s.num_vertices(), std::numeric_limits<double>::infinity());
   using Item = std::pair<double, Index>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[source] = 0;
-  queue.emplace(0.0, source);
+  for (Index source : sources) {
+    dist[source] = 0;
+    queue.emplace(0.0, source);
+  }
   while (!queue.empty()) {
     const auto [d, v] = queue.top();
     queue.pop();
@@ -44,16 +47,76 @@ std::vector<double> surface_distances(const Surface& s, const SurfaceGraph& grap
   return dist;
 }
 
+std::vector<Index> support_vertex_cover(const Surface& s, const PeriodCochains& c, int k) {
+  std::vector<Index> support;
+  std::vector<int> count(s.num_vertices(), 0);
+  for (Index e = 0; e < s.num_edges(); ++e)
+    for (Index t = c.offset[e]; t < c.offset[e + 1]; ++t)
+      if (c.index[t] == k && c.value[t] != 0) {
+        support.push_back(e);
+        ++count[s.E()(e, 0)];
+        ++count[s.E()(e, 1)];
+      }
+  // Start from all endpoints, then drop vertices (fewest support edges first) whose support edges all have
+  // their other endpoint still chosen.
+  std::vector<Index> order;
+  for (Index v = 0; v < s.num_vertices(); ++v)
+    if (count[v] > 0) order.push_back(v);
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return count[a] > count[b]; });
+  std::vector<char> chosen(s.num_vertices(), 0);
+  for (Index v : order) chosen[v] = 1;
+  std::vector<std::vector<Index>> incident(s.num_vertices());
+  for (Index e : support) {
+    incident[s.E()(e, 0)].push_back(e);
+    incident[s.E()(e, 1)].push_back(e);
+  }
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const Index v = *it;
+    const bool redundant = std::all_of(incident[v].begin(), incident[v].end(), [&](Index e) {
+      return chosen[s.E()(e, 0) == v ? s.E()(e, 1) : s.E()(e, 0)] != 0;
+    });
+    if (redundant) chosen[v] = 0;
+  }
+  std::vector<Index> cover;
+  for (Index v : order)
+    if (chosen[v]) cover.push_back(v);
+  return cover;
+}
+
+std::vector<double> support_distances(const Surface& s, const SurfaceGraph& graph, const PeriodCochains& c) {
+  const int n = int(c.intersection_form.rows());
+  std::vector<double> out(std::size_t(s.num_vertices()) * n, 0.0);
+  for (int k = 0; k < n; ++k) {
+    const std::vector<Index> cover = support_vertex_cover(s, c, k);
+    if (cover.empty()) continue;  // bound 0 (never used: no period can change)
+    const std::vector<double> d = surface_distances(s, graph, cover);
+    for (Index v = 0; v < s.num_vertices(); ++v) out[std::size_t(v) * n + k] = d[v];
+  }
+  return out;
+}
+
 namespace {
 
 /// Period vectors are interned: states refer to them by id, and transitions across support edges are cached.
 class PeriodTable {
  public:
-  explicit PeriodTable(int n) : n_(n) {}
+  PeriodTable(int n, const Eigen::VectorXi& target) : n_(n), target_(target) {}
   int intern(const std::vector<int>& p) {
     auto [it, inserted] = ids_.try_emplace(p, int(ids_.size()));
-    if (inserted) pool_.insert(pool_.end(), p.begin(), p.end());
+    if (inserted) {
+      pool_.insert(pool_.end(), p.begin(), p.end());
+      std::vector<int> wrong;
+      for (int k = 0; k < n_; ++k)
+        if (p[k] != target_[k]) wrong.push_back(k);
+      mismatch_offset_.push_back(Index(mismatched_.size()));
+      mismatched_.insert(mismatched_.end(), wrong.begin(), wrong.end());
+      mismatch_end_.push_back(Index(mismatched_.size()));
+    }
     return it->second;
+  }
+  /// The period indices k where periods(id) differs from the target.
+  std::pair<const int*, const int*> mismatched(int id) const {
+    return {mismatched_.data() + mismatch_offset_[id], mismatched_.data() + mismatch_end_[id]};
   }
   /// The id of periods(id) + sign * η(e).
   int step(int id, Index e, int sign, const PeriodCochains& c) {
@@ -65,8 +128,20 @@ class PeriodTable {
     transitions_.emplace(key, next);
     return next;
   }
+  /// The id of periods(id) + direction * target (direction = ±1): the deck transformation by the goal's periods.
+  int shifted(int id, int direction) {
+    auto& cache = shift_cache_[direction > 0 ? 1 : 0];
+    if (std::size_t(id) < cache.size() && cache[id] >= 0) return cache[id];
+    std::vector<int> p(pool_.begin() + std::ptrdiff_t(id) * n_, pool_.begin() + std::ptrdiff_t(id + 1) * n_);
+    for (int k = 0; k < n_; ++k) p[k] += direction * target_[k];
+    const int result = intern(p);
+    if (cache.size() <= std::size_t(id)) cache.resize(std::size_t(id) + 1, -1);
+    cache[id] = result;
+    return result;
+  }
 
  private:
+  std::vector<int> shift_cache_[2];
   struct Hash {
     std::size_t operator()(const std::vector<int>& p) const {
       std::size_t h = 1469598103934665603ull;
@@ -75,7 +150,9 @@ class PeriodTable {
     }
   };
   int n_;
-  std::vector<int> pool_;
+  Eigen::VectorXi target_;
+  std::vector<int> pool_, mismatched_;
+  std::vector<Index> mismatch_offset_, mismatch_end_;
   std::unordered_map<std::vector<int>, int, Hash> ids_;
   std::unordered_map<std::uint64_t, int> transitions_;
 };
@@ -102,13 +179,15 @@ class StateTable {
 
  private:
   static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
-  std::size_t slot(std::uint64_t key) const { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> 17) & mask_; }
+  // Fibonacci hashing: the top bits of the product depend on all bits of the key.
+  std::size_t slot(std::uint64_t key) const { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift_); }
   void rehash(std::size_t capacity) {
     std::vector<std::uint64_t> old_keys = std::move(keys_);
     std::vector<std::int32_t> old_values = std::move(values_);
     keys_.assign(capacity, kEmpty);
     values_.assign(capacity, -1);
     mask_ = capacity - 1;
+    shift_ = 64 - std::countr_zero(capacity);
     size_ = 0;
     for (std::size_t i = 0; i < old_keys.size(); ++i)
       if (old_keys[i] != kEmpty) insert(old_keys[i], old_values[i]);
@@ -116,6 +195,7 @@ class StateTable {
   std::vector<std::uint64_t> keys_;
   std::vector<std::int32_t> values_;
   std::size_t mask_ = 0, size_ = 0;
+  int shift_ = 64;
 };
 
 }  // namespace
@@ -124,11 +204,23 @@ std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGra
                                               const PeriodCochains& cochains, Index from, Index to,
                                               const Eigen::VectorXi& target_periods,
                                               const std::vector<double>& lower_bound_to_goal,
+                                              const std::vector<double>& to_support,
                                               const std::vector<char>& excluded, double length_bound,
-                                              std::size_t max_states, const std::string& what) {
+                                              std::size_t max_states, const std::string& what,
+                                              LoopSearchStats* stats) {
   const int n = int(target_periods.size());
   const std::uint64_t nv = std::uint64_t(s.num_vertices());
-  PeriodTable periods(n);
+  PeriodTable periods(n, target_periods);
+  // A* bound: plain distance to the goal, and for every period still wrong the detour through its support.
+  auto lower_bound = [&](Index w, int q) {
+    double bound = lower_bound_to_goal[w];
+    if (!to_support.empty()) {
+      const double* dw = to_support.data() + std::size_t(w) * n;
+      const double* dgoal = to_support.data() + std::size_t(to) * n;
+      for (auto [k, end] = periods.mismatched(q); k != end; ++k) bound = std::max(bound, dw[*k] + dgoal[*k]);
+    }
+    return bound;
+  };
   const int zero = periods.intern(std::vector<int>(n, 0));
   const int target = periods.intern(std::vector<int>(target_periods.data(), target_periods.data() + n));
   const std::uint64_t goal_key = std::uint64_t(target) * nv + std::uint64_t(to);
@@ -139,6 +231,16 @@ std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGra
   std::vector<double> dist;
   std::vector<char> settled;
   StateTable table;
+  struct Count {  // adds this search's work to `stats` on every exit, including the budget error
+    LoopSearchStats* stats;
+    const std::vector<Index>& states;
+    ~Count() {
+      if (stats) {
+        ++stats->searches;
+        stats->states += states.size();
+      }
+    }
+  } count{stats, vertex};
   auto create = [&](Index v, int p, double d, std::int32_t par, Index h, std::uint64_t key) {
     if (vertex.size() >= max_states)
       throw NumericalError(fmt::format(
@@ -160,7 +262,7 @@ std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGra
   using Item = std::pair<double, std::int32_t>;  // (dist + lower bound, state)
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
   const std::uint64_t start_key = std::uint64_t(zero) * nv + std::uint64_t(from);
-  queue.emplace(lower_bound_to_goal[from], create(from, zero, 0.0, -1, -1, start_key));
+  queue.emplace(lower_bound(from, zero), create(from, zero, 0.0, -1, -1, start_key));
   while (!queue.empty()) {
     const auto [f, id] = queue.top();
     queue.pop();
@@ -185,7 +287,7 @@ std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGra
       const Index e = s.edge(h);
       const int q = cochains.offset[e] == cochains.offset[e + 1] ? p : periods.step(p, e, s.sign(h), cochains);
       const double dw = d + graph.edge_length[e];
-      const double fw = dw + lower_bound_to_goal[w];
+      const double fw = dw + lower_bound(w, q);
       if (fw >= length_bound) continue;
       const std::uint64_t key = std::uint64_t(q) * nv + std::uint64_t(w);
       std::int32_t u = table.find(key);
@@ -202,6 +304,115 @@ std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGra
     }
   }
   return std::nullopt;
+}
+
+std::optional<CoverSearchResult> cover_loop_search(const Surface& s, const SurfaceGraph& graph,
+                                                   const PeriodCochains& cochains, Index start,
+                                                   const Eigen::VectorXi& target_periods,
+                                                   const std::vector<char>& excluded, double length_bound,
+                                                   std::size_t max_states, const std::string& what,
+                                                   LoopSearchStats* stats) {
+  const int n = int(target_periods.size());
+  const std::uint64_t nv = std::uint64_t(s.num_vertices());
+  PeriodTable periods(n, target_periods);
+  const int zero = periods.intern(std::vector<int>(n, 0));
+
+  std::vector<Index> vertex, via;
+  std::vector<std::int32_t> parent, period;
+  std::vector<double> dist;
+  std::vector<char> settled;
+  StateTable table;
+  struct Count {
+    LoopSearchStats* stats;
+    const std::vector<Index>& states;
+    ~Count() {
+      if (stats) {
+        ++stats->searches;
+        stats->states += states.size();
+      }
+    }
+  } count{stats, vertex};
+  auto key_of = [&](int p, Index v) { return std::uint64_t(p) * nv + std::uint64_t(v); };
+  auto create = [&](Index v, int p, double d, std::int32_t par, Index h) {
+    if (vertex.size() >= max_states)
+      throw NumericalError(fmt::format(
+          "{}: the homology-cover search exceeded its budget of {} states before reaching the requested class "
+          "(surface '{}', {} vertices); raise LoopSearchOptions::max_states or ask for a class with shorter "
+          "representatives",
+          what, max_states, s.source(), s.num_vertices()));
+    const auto id = std::int32_t(vertex.size());
+    vertex.push_back(v);
+    period.push_back(p);
+    dist.push_back(d);
+    parent.push_back(par);
+    via.push_back(h);
+    settled.push_back(0);
+    table.insert(key_of(p, v), id);
+    return id;
+  };
+  auto settled_state = [&](int p, Index v) {
+    const std::int32_t id = table.find(key_of(p, v));
+    return id >= 0 && settled[id] ? id : -1;
+  };
+
+  // Deck symmetry: d(x, (start, p*)) = d(x - p*, (start, 0)), so one Dijkstra tree from (start, 0) serves as both
+  // the forward and the backward search of a bidirectional search, which stops at half the loop length.
+  double best = length_bound;
+  std::int32_t best_forward = -1, best_backward = -1;
+  Index best_edge = -1;
+  using Item = std::pair<double, std::int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  queue.emplace(0.0, create(start, zero, 0.0, -1, -1));
+  while (!queue.empty()) {
+    const auto [d, id] = queue.top();
+    queue.pop();
+    if (settled[id]) continue;
+    if (2 * d >= best) break;
+    settled[id] = 1;
+    const Index v = vertex[id];
+    const int p = period[id];
+    for (Index t = graph.out_offset[v]; t < graph.out_offset[v + 1]; ++t) {
+      const Index h = graph.out_halfedge[t];
+      const Index w = s.head(h);
+      if (excluded[w] && w != start) continue;
+      const Index e = s.edge(h);
+      const int q = cochains.offset[e] == cochains.offset[e + 1] ? p : periods.step(p, e, s.sign(h), cochains);
+      const double dw = d + graph.edge_length[e];
+      // Forward: this state, then h, then the mirror of (w, q) backwards to the goal.
+      if (const std::int32_t m = settled_state(periods.shifted(q, -1), w); m >= 0 && dw + dist[m] < best) {
+        best = dw + dist[m];
+        best_forward = id, best_backward = m, best_edge = h;
+      }
+      // Backward: this state is the mirror of (v, p + p*); (w, q + p*) reached forward, then h reversed.
+      if (const std::int32_t f = settled_state(periods.shifted(q, +1), w); f >= 0 && dw + dist[f] < best) {
+        best = dw + dist[f];
+        best_forward = f, best_backward = id, best_edge = s.opposite(h);
+      }
+      if (2 * dw >= best) continue;
+      const std::uint64_t key = key_of(q, w);
+      std::int32_t u = table.find(key);
+      if (u < 0) {
+        u = create(w, q, dw, id, h);
+      } else if (settled[u] || dw >= dist[u]) {
+        continue;
+      } else {
+        dist[u] = dw;
+        parent[u] = id;
+        via[u] = h;
+      }
+      queue.emplace(dw, u);
+    }
+  }
+  if (best_edge < 0) return std::nullopt;
+  CoverSearchResult result;
+  result.length = best;
+  result.states = vertex.size();
+  // Tree path to the forward state, the meeting halfedge, then the backward state's tree path reversed.
+  for (std::int32_t t = best_forward; parent[t] >= 0; t = parent[t]) result.path.push_back(via[t]);
+  std::reverse(result.path.begin(), result.path.end());
+  result.path.push_back(best_edge);
+  for (std::int32_t t = best_backward; parent[t] >= 0; t = parent[t]) result.path.push_back(s.opposite(via[t]));
+  return result;
 }
 
 }  // namespace homap::detail

@@ -28,43 +28,6 @@ void check_vertex(const Surface& s, Index v, const char* what, const char* role)
                                  s.source(), s.num_vertices()));
 }
 
-/// A vertex cover of the support of η_k, chosen greedily (vertices with many support edges first).
-std::vector<Index> support_vertex_cover(const Surface& s, const PeriodCochains& c, int k) {
-  std::vector<Index> support;
-  std::vector<int> count(s.num_vertices(), 0);
-  for (Index e = 0; e < s.num_edges(); ++e)
-    for (Index t = c.offset[e]; t < c.offset[e + 1]; ++t)
-      if (c.index[t] == k && c.value[t] != 0) {
-        support.push_back(e);
-        ++count[s.E()(e, 0)];
-        ++count[s.E()(e, 1)];
-      }
-  std::vector<Index> order;
-  for (Index v = 0; v < s.num_vertices(); ++v)
-    if (count[v] > 0) order.push_back(v);
-  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return count[a] > count[b]; });
-  std::vector<char> chosen(s.num_vertices(), 0);
-  for (Index v : order) chosen[v] = 1;
-  // Drop vertices whose support edges are all covered by other chosen vertices (fewest edges first).
-  std::vector<std::vector<Index>> incident(s.num_vertices());
-  for (Index e : support) {
-    incident[s.E()(e, 0)].push_back(e);
-    incident[s.E()(e, 1)].push_back(e);
-  }
-  std::vector<Index> cover;
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const Index v = *it;
-    const bool redundant = std::all_of(incident[v].begin(), incident[v].end(), [&](Index e) {
-      const Index w = s.E()(e, 0) == v ? s.E()(e, 1) : s.E()(e, 0);
-      return chosen[w] != 0;
-    });
-    if (redundant) chosen[v] = 0;
-  }
-  for (Index v : order)
-    if (chosen[v]) cover.push_back(v);
-  return cover;
-}
-
 /// Up to `count` vertices of `candidates`, spread by farthest-point sampling on the surface graph, starting at
 /// the candidate closest to `seed`.
 std::vector<Index> farthest_point_sample(const Surface& s, const detail::SurfaceGraph& graph,
@@ -175,7 +138,7 @@ Loop shortest_loop_in_class(const Surface& s, const HomologyBasis& basis, const 
     std::vector<Index> cover;
     for (int k = 0; k < int(target.size()); ++k) {
       if (target[k] == 0) continue;
-      auto ck = support_vertex_cover(s, cochains, k);
+      auto ck = detail::support_vertex_cover(s, cochains, k);
       if (cover.empty() || (!ck.empty() && ck.size() < cover.size())) cover = std::move(ck);
     }
     if (cover.empty())
@@ -195,10 +158,9 @@ Loop shortest_loop_in_class(const Surface& s, const HomologyBasis& basis, const 
   std::optional<detail::CoverSearchResult> best;
   double bound = std::numeric_limits<double>::infinity();
   for (Index start : starts) {
-    const auto lower_bound = detail::surface_distances(s, graph, start);
-    auto found = detail::cover_search(s, graph, cochains, start, start, target, lower_bound, excluded, bound,
-                                      options.max_states, fmt::format("{} (class {}, start vertex {})", what,
-                                                                      format_vector(h), start));
+    auto found = detail::cover_loop_search(s, graph, cochains, start, target, excluded, bound, options.max_states, fmt::format("{} (class {}, start vertex {})", what,
+                                                                      format_vector(h), start),
+                                      options.stats);
     if (found && found->length < bound) {
       bound = found->length;
       best = std::move(found);
@@ -227,8 +189,9 @@ Path shortest_path_in_class(const Surface& s, const HomologyBasis& basis, Index 
   const detail::SurfaceGraph graph(s);
   const std::vector<char> excluded(s.num_vertices(), 0);
   auto found = detail::cover_search(s, graph, cochains, from, to, target, detail::surface_distances(s, graph, to),
-                                    excluded, std::numeric_limits<double>::infinity(), options.max_states,
-                                    fmt::format("{} ({} -> {}, class {})", what, from, to, format_vector(h)));
+                                    detail::support_distances(s, graph, cochains), excluded, std::numeric_limits<double>::infinity(), options.max_states,
+                                    fmt::format("{} ({} -> {}, class {})", what, from, to, format_vector(h)),
+                                    options.stats);
   if (!found)
     throw NumericalError(fmt::format("{}: no path {} -> {} found in class {}", what, from, to, format_vector(h)));
   if (path_periods(s, cochains, found->path) != target)

@@ -1,0 +1,187 @@
+// homap transfer result.json A_MESH B_MESH [--loops FILE_ON_A] [--max-starts N] -o loops_on_b.txt
+// Maps loops on A through the inferred homology map and writes a shortest loop on B in each image class.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "homap/error.h"
+#include "homap/io.h"
+#include "homap/paths.h"
+
+namespace homap::cli {
+namespace {
+
+struct TransferArgs {
+  std::string result, mesh_a, mesh_b, loops, output;
+  int max_starts = LoopSearchOptions{}.max_starts;
+};
+
+std::string format_vector(const Eigen::VectorXi& h) {
+  std::string out = "[";
+  for (Index i = 0; i < h.size(); ++i) out += fmt::format("{}{}", i ? " " : "", h[i]);
+  return out + "]";
+}
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot open file", path));
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{}: not valid JSON: {}", path, e.what()));
+  }
+}
+
+const nlohmann::json& key(const nlohmann::json& j, const std::string& path, const char* name) {
+  if (!j.is_object() || !j.contains(name))
+    throw InputError(fmt::format("{}: key \"{}\" is missing (expected the output of `homap infer`)", path, name));
+  return j.at(name);
+}
+
+MatrixXi read_int_matrix(const nlohmann::json& j, const std::string& path, const char* name) {
+  const auto& m = key(j, path, name);
+  if (!m.is_array() || m.empty() || !m[0].is_array())
+    throw InputError(fmt::format("{}: \"{}\" must be a non-empty list of rows", path, name));
+  MatrixXi out(Index(m.size()), Index(m[0].size()));
+  for (Index i = 0; i < out.rows(); ++i) {
+    if (!m[i].is_array() || Index(m[i].size()) != out.cols())
+      throw InputError(fmt::format("{}: \"{}\" row {} does not have {} entries", path, name, i, out.cols()));
+    for (Index k = 0; k < out.cols(); ++k) {
+      if (!m[i][k].is_number_integer())
+        throw InputError(fmt::format("{}: \"{}\"[{}][{}] is not an integer", path, name, i, k));
+      out(i, k) = m[i][k].get<int>();
+    }
+  }
+  return out;
+}
+
+std::vector<std::vector<Index>> read_vertex_lists(const nlohmann::json& j, const std::string& path, const char* name) {
+  const auto& lists = key(j, path, name);
+  if (!lists.is_array()) throw InputError(fmt::format("{}: \"{}\" must be a list of vertex lists", path, name));
+  std::vector<std::vector<Index>> out;
+  for (std::size_t i = 0; i < lists.size(); ++i) {
+    if (!lists[i].is_array()) throw InputError(fmt::format("{}: \"{}\"[{}] is not a list", path, name, i));
+    std::vector<Index> loop;
+    for (const auto& v : lists[i]) {
+      if (!v.is_number_integer())
+        throw InputError(fmt::format("{}: \"{}\"[{}] holds a non-integer vertex index", path, name, i));
+      loop.push_back(v.get<Index>());
+    }
+    out.push_back(std::move(loop));
+  }
+  return out;
+}
+
+/// The basis stored in result.json, validated against the mesh (vertex range, adjacency, |det Ω| = 1).
+HomologyBasis basis_from_result(const Surface& s, const std::vector<std::vector<Index>>& loops,
+                                const std::string& path, const char* name) {
+  for (std::size_t i = 0; i < loops.size(); ++i)
+    for (Index v : loops[i])
+      if (v < 0 || v >= s.num_vertices())
+        throw InputError(fmt::format("{}: \"{}\" loop {} has vertex {}, but {} has {} vertices (wrong mesh?)", path,
+                                     name, i, v, s.source(), s.num_vertices()));
+  try {
+    return basis_from_vertex_loops(s, loops);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: \"{}\" does not fit {} (wrong mesh?): {}", path, name, s.source(), e.what()));
+  }
+}
+
+int run(const TransferArgs& args) {
+  const nlohmann::json result = read_json(args.result);
+  const Surface a = read_surface(args.mesh_a);
+  const Surface b = read_surface(args.mesh_b);
+  if (a.genus() != b.genus())
+    throw InputError(fmt::format("genus mismatch: A ({}) has genus {}, B ({}) has genus {}", args.mesh_a, a.genus(),
+                                 args.mesh_b, b.genus()));
+  const MatrixXi m = read_int_matrix(result, args.result, "homology_map");
+  if (m.rows() != 2 * a.genus() || m.cols() != 2 * a.genus())
+    throw InputError(fmt::format("{}: \"homology_map\" is {} x {}, but the meshes have genus {} (needs {} x {})",
+                                 args.result, m.rows(), m.cols(), a.genus(), 2 * a.genus(), 2 * a.genus()));
+  const HomologyBasis basis_a = basis_from_result(a, read_vertex_lists(result, args.result, "basis_a"), args.result,
+                                                  "basis_a");
+  const HomologyBasis basis_b = basis_from_result(b, read_vertex_lists(result, args.result, "basis_b"), args.result,
+                                                  "basis_b");
+  if (m.transpose() * basis_b.intersection_form * m != basis_a.intersection_form)
+    throw InputError(fmt::format("{}: \"homology_map\" M does not satisfy Mᵀ Ω_B M = Ω_A for the stored bases",
+                                 args.result));
+
+  std::vector<Loop> loops_on_a;
+  if (args.loops.empty()) {
+    loops_on_a = basis_a.loops;
+  } else {
+    const auto vertex_loops = read_vertex_loops(args.loops);
+    for (std::size_t i = 0; i < vertex_loops.size(); ++i) {
+      for (Index v : vertex_loops[i])
+        if (v >= a.num_vertices())
+          throw InputError(fmt::format("{}: loop {} has vertex {}, but {} has {} vertices", args.loops, i, v,
+                                       args.mesh_a, a.num_vertices()));
+      try {
+        loops_on_a.push_back(loop_from_vertices(a, vertex_loops[i]));
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: loop {}: {}", args.loops, i, e.what()));
+      }
+    }
+  }
+
+  LoopSearchOptions options;
+  options.max_starts = args.max_starts;
+  const std::vector<Loop> loops_on_b = transfer_loops(a, basis_a, b, basis_b, m, loops_on_a, options);
+
+  std::vector<std::string> lines;
+  for (std::size_t k = 0; k < loops_on_b.size(); ++k) {
+    const Eigen::VectorXi h_a = homology_coordinates(a, basis_a, loops_on_a[k]);
+    const Eigen::VectorXi h_b = m * h_a;
+    std::string line = fmt::format("# loop {}: class {} on A -> {} on B, {} edges, length {:.6g}\n", k,
+                                   format_vector(h_a), format_vector(h_b), loops_on_b[k].size(),
+                                   path_length(b, loops_on_b[k]));
+    if (loops_on_b[k].empty()) {
+      line += "# (null-homologous: the empty loop; no vertex line)\n";
+      if (Log::level > 0) std::cerr << fmt::format("homap transfer: loop {} on A is null-homologous\n", k);
+    } else {
+      const auto vertices = loop_vertices(b, loops_on_b[k]);
+      for (std::size_t i = 0; i < vertices.size(); ++i) line += fmt::format("{}{}", i ? " " : "", vertices[i]);
+      line += "\n";
+    }
+    if (Log::level > 0)
+      std::cerr << fmt::format("loop {:>2}: {} -> {}  length on B {:.6g}\n", k, format_vector(h_a),
+                               format_vector(h_b), path_length(b, loops_on_b[k]));
+    lines.push_back(std::move(line));
+  }
+  write_atomically(args.output, [&](std::ostream& out) {
+    out << fmt::format("# homap transfer: {} loops on {} mapped by {} to shortest loops on {}\n", lines.size(),
+                       args.mesh_a, args.result, args.mesh_b);
+    out << "# one closed vertex sequence per loop (0-based, first vertex not repeated)\n";
+    for (const auto& line : lines) out << line;
+  });
+  if (Log::level > 0) std::cerr << fmt::format("wrote {} loops to {}\n", lines.size(), args.output);
+  return 0;
+}
+
+const Registration registration{Command{
+    "transfer",
+    "Map loops on A through an inferred homology map: shortest loops on B in the image classes",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<TransferArgs>();
+      auto quiet = std::make_shared<bool>(false);
+      sub.add_option("result", args->result, "result.json written by `homap infer`")->required();
+      sub.add_option("mesh_a", args->mesh_a, "mesh A (the one the result's basis_a lives on)")->required();
+      sub.add_option("mesh_b", args->mesh_b, "mesh B")->required();
+      sub.add_option("--loops", args->loops,
+                     "loops on A, one closed vertex sequence per line (default: A's basis loops from result.json)");
+      sub.add_option("--max-starts", args->max_starts,
+                     "start vertices tried per loop; 0 = all crossing vertices, provably shortest (slower)")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_option("-o,--output", args->output, "output loops file on B")->required();
+      sub.add_flag("-q,--quiet", *quiet, "no progress on stderr");
+      return [args, quiet] {
+        if (*quiet) Log::level = 0;
+        return run(*args);
+      };
+    }}};
+
+}  // namespace
+}  // namespace homap::cli
