@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <ostream>
 
 #include "homap/error.h"
@@ -250,6 +251,8 @@ std::string html_escape(const std::string& text) {
   return out;
 }
 
+std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
 }  // namespace
 
 void check_report_inputs(const ReportInputs& inputs) { validate(inputs); }
@@ -266,7 +269,7 @@ void write_report_html(std::ostream& out, const ReportInputs& in) {
   json image_cycles = nullptr;
   if (!in.image_cycles_b.empty()) image_cycles = in.image_cycles_b;
   const std::string title =
-      in.title.empty() ? "homap: " + in.a->source() + " \u2192 " + in.b->source() : in.title;
+      in.title.empty() ? "homap: " + file_name(in.a->source()) + " \u2192 " + file_name(in.b->source()) : in.title;
   const json meta = {{"format", "homap-report-1"},
                      {"title", title},
                      {"result_source", in.result_source},

@@ -59,7 +59,14 @@ function deformObj(src, dst) {
 
 function handMadeCase() {
   const meshA = path.join(out, 'A.obj'), meshB = path.join(out, 'B.obj');
-  homap('generate', '--genus', '2', '--vertices', '4000', '-o', meshA);
+  // A generated genus-2 surface: `homap generate` when the CLI has it, else A of the bundled example.
+  if (/^\s+generate\s/m.test(homap('--help'))) {
+    homap('generate', '--genus', '2', '--resolution', '4000', '--family', 'plate', '-o', meshA);
+  } else {
+    const dir = path.join(out, 'generated');
+    homap('example', '--out', dir);
+    fs.copyFileSync(path.join(dir, 'A.obj'), meshA);
+  }
   deformObj(meshA, meshB);
   const basisJson = path.join(out, 'basis_a.json');
   homap('basis', meshA, '-q', '-o', basisJson);
@@ -92,12 +99,9 @@ function handMadeCase() {
 function inferCase() {
   const dir = path.join(out, 'example');
   homap('example', '--out', dir);
-  const files = fs.readdirSync(dir);
-  const pick = (re) => path.join(dir, files.find((f) => re.test(f)));
-  const cmd = JSON.parse(fs.readFileSync(path.join(dir, 'example.json'), 'utf8'));
-  execFileSync(args.homap, [...cmd.infer_args, '-o', path.join(out, 'result.json'), '--report', path.join(out, 'report_infer.html')],
-    { cwd: dir, stdio: ['ignore', 'inherit', 'inherit'] });
-  void pick;
+  execFileSync(args.homap, ['infer', path.join(dir, 'A.obj'), path.join(dir, 'B.obj'), '--vtpm', path.join(dir, 'twist.vtpm'),
+    '-o', path.join(out, 'result.json'), '--report', path.join(out, 'report_infer.html'), '--quiet'],
+  { stdio: ['ignore', 'inherit', 'inherit'] });
   const result = JSON.parse(fs.readFileSync(path.join(out, 'result.json'), 'utf8'));
   return [{ name: 'report_infer', result, imageCycles: null, potentials: true }];
 }
@@ -134,7 +138,8 @@ async function testReport(browser, c) {
   const file = path.join(out, `${c.name}.html`);
   const size = fs.statSync(file).size;
   console.log(`-- ${c.name}: ${(size / 1e6).toFixed(2)} MB`);
-  const page = await browser.newPage({ viewport: { width: 1500, height: 800 } });
+  const page = await browser.newPage();
+  await page.setViewportSize({ width: 1500, height: 820 });
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });

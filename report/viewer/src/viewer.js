@@ -47,6 +47,7 @@ const style = document.createElement('style');
 style.textContent = css;
 document.head.append(style);
 
+const baseName = (p) => String(p || '').split(/[\\/]/).pop();
 const rgb = (j) => meta.palette[j] || [0, 0, 0];
 const cssColor = (j) => `rgb(${rgb(j).join(',')})`;
 const swatch = (j, dashed) => h('span', { class: 'swatch' + (dashed ? ' dashed' : ''), style: { background: cssColor(j) } });
@@ -137,7 +138,7 @@ class View {
     this.info = info;
     this.renderCount = 0;
     this.canvas = h('canvas', { id: `canvas-${side}`, tabindex: 0 });
-    this.label = h('div', { class: 'label' }, h('b', {}, side.toUpperCase()), ': ', info.name || '(unnamed)',
+    this.label = h('div', { class: 'label', title: info.name }, h('b', {}, side.toUpperCase()), ': ', baseName(info.name) || '(unnamed)',
       h('span', { class: 'note' }, `  ${info.vertices.toLocaleString()} vertices, ${info.faces.toLocaleString()} faces`));
     this.legend = h('div', { class: 'legend', id: `legend-${side}` });
     this.el = h('div', { class: 'view', id: `view-${side}` }, this.canvas, this.label, this.legend);
@@ -248,7 +249,7 @@ class View {
     geometry.setPositions(points);
     const [r, g, b] = rgb(colorIndex);
     const material = new LineMaterial({
-      color: new THREE.Color(r / 255, g / 255, b / 255).getHex(), linewidth: 4, worldUnits: false,
+      color: new THREE.Color().setRGB(r / 255, g / 255, b / 255, THREE.SRGBColorSpace), linewidth: 4, worldUnits: false,
       dashed, dashSize: 0.025 * this.mesh.geometry.boundingSphere.radius, gapSize: 0.015 * this.mesh.geometry.boundingSphere.radius,
     });
     const line = new Line2(geometry, material);
@@ -263,7 +264,7 @@ class View {
     const colors = new Float32Array(points.length);
     const color = new THREE.Color();
     for (let i = 0; i < count; ++i) {  // golden-angle hues: sample i has the same color on A and B
-      color.setHSL((i * 0.618034) % 1, 0.85, 0.45);
+      color.setHSL((i * 0.618034) % 1, 0.85, 0.45, THREE.SRGBColorSpace);
       colors.set([color.r, color.g, color.b], 3 * i);
     }
     const geometry = new THREE.BufferGeometry();
