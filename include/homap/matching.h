@@ -22,6 +22,9 @@ struct MatchingOptions {
   double time_limit = 60.0;      ///< seconds; on expiry the best-so-far matrix and a certified bound return
   bool runner_up = true;         ///< also find the best feasible matrix different from the optimum
   double runner_up_gap = 4.0;    ///< search the runner-up only up to best + gap·s, s = det(G)^{1/n}
+  /// Extra seconds (within time_limit) spent on proving the runner-up once the optimum is proven; the
+  /// runner-up found so far is reported with runner_up_proven = false when this runs out.
+  double runner_up_time_limit = 2.0;
   /// Called now and then during long solves (elapsed seconds, best objective, lower bound, nodes).
   std::function<void(double, double, double, long long)> progress;
 };

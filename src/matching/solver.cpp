@@ -24,6 +24,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr long long kBaseCap = 4096;  // enumeration visits before a list extension is split
 constexpr int kDiveWidth = 32;        // children tried per level by the heuristic dive
+constexpr size_t kScreenScan = 48;    // list entries scanned per column when screening a child
 
 struct Candidates {
   VectorXl z0;              // a point of the coset z0 + L_F
@@ -100,7 +101,10 @@ class Solver {
       search(root);
       if (timed_out_) break;
       const double reached = threshold();
-      if (best_->objective < level_ || reached < level_) optimum_proven = true;
+      if (!optimum_proven && (best_->objective < level_ || reached < level_)) {
+        optimum_proven = optimum_proven_ = true;
+        proven_at_ = elapsed();
+      }
       if (!opt_.runner_up || reached < level_ || (second_ && second_->objective < level_)) runner_up_proven = true;
       lower_ = optimum_proven ? best_->objective : std::max(lower_, level_);
       report_progress(true);
@@ -137,7 +141,8 @@ class Solver {
   std::chrono::steady_clock::time_point start_;
   double last_progress_ = 0;
   long long ticks_ = 0, nodes_ = 0;
-  bool timed_out_ = false, dive_ = false, found_ = false;
+  bool timed_out_ = false, dive_ = false, found_ = false, optimum_proven_ = false;
+  double proven_at_ = 0;
   double level_ = kInf, lower_ = 0;
   std::optional<Solution> best_, second_;
 
@@ -160,6 +165,7 @@ class Solver {
     if (++ticks_ % 64 != 0) return false;
     const double t = elapsed();
     if (t > opt_.time_limit && (best_ || t > 10 * opt_.time_limit + 1)) timed_out_ = true;
+    if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
     report_progress(false);
     return timed_out_;
   }
@@ -233,56 +239,84 @@ class Solver {
     if (!insert(M, objective(M))) return;
     MatrixXl L = M;
     if (local_search(L) && satisfies(L)) insert(L, objective(L));
+    if (opt_.runner_up && best_) {  // seed the runner-up threshold near the new best
+      const auto N = best_neighbor(best_->M);
+      if (N && satisfies(*N)) insert(*N, objective(*N));
+    }
   }
 
-  /// Greedy descent by symplectic transvections M ← M(I + k v vᵀ T) and M ← (I + k u uᵀ K) M,
-  /// v, u ∈ {e_i, e_i ± e_j}, each with its optimal integer k.
+  /// Calls visit(A, Bc, a, r) for every symplectic transvection M ← M(I + k v vᵀ T) (columns change by
+  /// k r_j a with a = M v, r = Tᵀ v) and M ← (I + k u uᵀ K) M (a = u, r_j = uᵀ K m_j), v, u ∈ {e_i, e_i ± e_j}:
+  /// the objective changes by A k² + 2 Bc k. visit returns false to stop.
+  template <class Visit>
+  void for_each_transvection(const MatrixXl& M, Visit&& visit) const {
+    const Eigen::MatrixXd D = G_ * (M.cast<double>() - C_);  // column j: G (m_j − c_j)
+    const MatrixXl KM = multiply(K_, M);
+    VectorXl a(n_), r(n_);
+    for (int side = 0; side < 2; ++side)
+      for (int i = 0; i < n_; ++i)
+        for (int j = i; j < n_; ++j)
+          for (int sign = (i == j ? 1 : -1); sign <= 1; sign += 2) {
+            if (side == 0) {
+              a = M.col(i);
+              r = T_.row(i).transpose();
+              if (j != i) a += sign * M.col(j), r += sign * T_.row(j).transpose();
+            } else {
+              a.setZero();
+              a(i) = 1;
+              r = KM.row(i).transpose();
+              if (j != i) a(j) += sign, r += sign * KM.row(j).transpose();
+            }
+            if (a.isZero() || r.isZero()) continue;
+            const Eigen::VectorXd ad = a.cast<double>(), rd = r.cast<double>();
+            if (!visit(ad.dot(G_ * ad) * rd.squaredNorm(), ad.dot(D * rd), a, r)) return;
+          }
+  }
+
+  void apply_transvection(MatrixXl& M, const VectorXl& a, const VectorXl& r, i64 k) const {
+    for (int c = 0; c < n_; ++c)
+      for (int row = 0; row < n_; ++row)
+        M(row, c) = narrow(static_cast<i128>(M(row, c)) + static_cast<i128>(k) * r(c) * a(row));
+  }
+
+  /// Greedy descent by transvections, each with its optimal integer k.
   bool local_search(MatrixXl& M) const {
     bool any = false;
-    for (int round = 0; round < 100; ++round) {
+    for (int round = 0; round < 200; ++round) {
       bool improved = false;
-      for (int side = 0; side < 2; ++side) {
-        const Eigen::MatrixXd D = G_ * (M.cast<double>() - C_);  // column j: G (m_j − c_j)
-        const MatrixXl KM = multiply(K_, M);
-        for (int i = 0; i < n_ && !improved; ++i)
-          for (int j = i; j < n_ && !improved; ++j)
-            for (int sign = (i == j ? 1 : -1); sign <= 1 && !improved; sign += 2) {
-              VectorXl a(n_), r(n_);
-              if (side == 0) {  // columns change by k r_j (M v), r = Tᵀ v
-                a = M.col(i);
-                r = T_.row(i).transpose();
-                if (j != i) {
-                  a += sign * M.col(j);
-                  r += sign * T_.row(j).transpose();
-                }
-              } else {  // columns change by k (uᵀ K m_j) u
-                a = VectorXl::Zero(n_);
-                a(i) = 1;
-                r = KM.row(i).transpose();
-                if (j != i) {
-                  a(j) += sign;
-                  r += sign * KM.row(j).transpose();
-                }
-              }
-              if (a.isZero() || r.isZero()) continue;
-              const Eigen::VectorXd ad = a.cast<double>(), rd = r.cast<double>();
-              const double A = ad.dot(G_ * ad) * rd.squaredNorm();
-              const double Bc = ad.dot(D * rd);
-              const double kd = std::round(-Bc / A);
-              if (kd == 0 || std::abs(kd) > 1e6) continue;
-              const double delta = A * kd * kd + 2 * Bc * kd;
-              if (delta >= -1e-9 * (s_ + std::abs(Bc))) continue;
-              const i64 k = static_cast<i64>(kd);
-              for (int c = 0; c < n_; ++c)
-                for (int row = 0; row < n_; ++row)
-                  M(row, c) = narrow(static_cast<i128>(M(row, c)) + static_cast<i128>(k) * r(c) * a(row));
-              improved = any = true;
-            }
-        if (improved) break;
-      }
+      VectorXl a_best, r_best;
+      i64 k_best = 0;
+      for_each_transvection(M, [&](double A, double Bc, const VectorXl& a, const VectorXl& r) {
+        const double kd = std::round(-Bc / A);
+        if (kd == 0 || std::abs(kd) > 1e6 || A * kd * kd + 2 * Bc * kd >= -1e-9 * (s_ + std::abs(Bc))) return true;
+        a_best = a, r_best = r, k_best = static_cast<i64>(kd);
+        improved = true;
+        return false;
+      });
       if (!improved) break;
+      apply_transvection(M, a_best, r_best, k_best);
+      any = true;
     }
     return any;
+  }
+
+  /// The cheapest transvection neighbour of M (k ≠ 0): a good runner-up candidate.
+  std::optional<MatrixXl> best_neighbor(const MatrixXl& M) const {
+    double best = kInf;
+    VectorXl a_best, r_best;
+    i64 k_best = 0;
+    for_each_transvection(M, [&](double A, double Bc, const VectorXl& a, const VectorXl& r) {
+      double kd = std::round(-Bc / A);
+      if (kd == 0) kd = Bc > 0 ? -1 : 1;
+      if (std::abs(kd) > 1e6) return true;
+      const double delta = A * kd * kd + 2 * Bc * kd;
+      if (delta < best) best = delta, a_best = a, r_best = r, k_best = static_cast<i64>(kd);
+      return true;
+    });
+    if (k_best == 0) return std::nullopt;
+    MatrixXl N = M;
+    apply_transvection(N, a_best, r_best, k_best);
+    return N;
   }
 
   // ---- lattice work at a node ---------------------------------------------------------------------------
@@ -357,7 +391,8 @@ class Solver {
 
   /// Completes the list of candidate i below `radius`, or stops once it has `want` entries; an infinite
   /// radius grows geometrically. With max_splits, gives up after that many oversized enumerations.
-  void ensure(Node& node, int i, double radius, size_t want = SIZE_MAX, int max_splits = INT_MAX) {
+  void ensure(Node& node, int i, double radius, size_t want = SIZE_MAX, int max_splits = INT_MAX,
+              long long max_cap = LLONG_MAX) {
     Candidates& c = node.cand[i];
     int splits = 0;
     while (c.frontier < radius && c.size() < want) {
@@ -367,7 +402,7 @@ class Solver {
       }
       const bool grow = want != SIZE_MAX || !std::isfinite(radius);
       double target = grow ? std::min(radius, std::max(2 * c.frontier, c.frontier + s_ / 2)) : radius;
-      long long cap = std::max(kBaseCap, 4 * c.visits);
+      long long cap = std::min(max_cap, std::max(kBaseCap, 4 * c.visits));
       while (!extend(node, i, target, cap)) {
         if (++splits > max_splits) return;
         const double step = (target - c.frontier) / 4;
@@ -396,8 +431,11 @@ class Solver {
       if (static_cast<int>(k) == p) continue;
       const Candidates& ck = node.cand[k];
       const i64 t = T_(node.free[p], node.free[k]);
-      double lb = ck.frontier;
-      for (size_t q = 0; q < ck.size(); ++q)
+      // The first compatible listed point, scanning at most kScreenScan entries (sorted, so the entry after
+      // the scanned ones bounds any compatible point further down).
+      const size_t scan = std::min(ck.size(), kScreenScan);
+      double lb = scan < ck.size() ? ck.cost[scan] : ck.frontier;
+      for (size_t q = 0; q < scan; ++q)
         if (pairing(kz, ck.point(q, n_)) == t) {
           lb = ck.cost[q];
           break;
@@ -524,9 +562,12 @@ class Solver {
         count = 0;
       } else {
         const double budget = thr - (total - c.lower());
-        ensure(node, i, budget, SIZE_MAX, 2);
+        ensure(node, i, budget, SIZE_MAX, 2, kBaseCap);
         count = static_cast<double>(std::lower_bound(c.cost.begin(), c.cost.end(), budget) - c.cost.begin());
-        if (c.frontier < budget) count += 1e9;  // incomplete: at least this many
+        if (c.frontier < budget) {  // incomplete: extrapolate by the ball volume ~ radius^{d/2}
+          const double d = static_cast<double>(node.B.cols());
+          count = 1e6 + (count + 1) * std::pow(budget / std::max(c.frontier, 1e-12 * s_), d / 2);
+        }
       }
       if (timed_out_) return;
       const double gap = c.size() >= 2 ? c.cost[1] - c.cost[0] : (c.frontier - c.lower());

@@ -232,7 +232,9 @@ TEST(Matching, PlantedInstancesReturnThePlantedMatrix) {
     for (double sigma : {0.05, 0.2}) {
       const auto inst = planted_matching_instance(g, sigma, 30, g % 2 == 0, 1000 * g + int(sigma * 100));
       ASSERT_TRUE(is_symplectic(inst.planted, inst.problem.omega_a, inst.problem.omega_b));
-      const MatchingResult r = solve_symplectic_matching(inst.problem, {});
+      MatchingOptions options;
+      options.runner_up_time_limit = 0.1;
+      const MatchingResult r = solve_symplectic_matching(inst.problem, options);
       expect_valid(inst.problem, r);
       EXPECT_EQ(r.status, MatchingStatus::Optimal) << "g=" << g << " sigma=" << sigma;
       EXPECT_EQ(r.cohomology_map, inst.planted) << "g=" << g << " sigma=" << sigma;
@@ -242,7 +244,9 @@ TEST(Matching, PlantedInstancesReturnThePlantedMatrix) {
 TEST(Matching, NoiselessFirstIncumbentIsOptimal) {
   for (int g = 1; g <= 10; ++g) {
     const auto inst = planted_matching_instance(g, 0.0, 50, g % 2 == 1, 77 + g);
-    const MatchingResult r = solve_symplectic_matching(inst.problem, {});
+    MatchingOptions options;
+    options.runner_up_time_limit = 0.1;
+    const MatchingResult r = solve_symplectic_matching(inst.problem, options);
     expect_valid(inst.problem, r);
     EXPECT_EQ(r.cohomology_map, inst.planted);
     EXPECT_NEAR(r.objective, 0.0, 1e-9);
