@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <random>
 
+#include "homap/error.h"
 #include "homap/infer.h"
 #include "homap/io.h"
 #include "homap/maps.h"
