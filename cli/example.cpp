@@ -44,16 +44,26 @@ Frame principal_frame(const MatrixX3d& V) {
 }
 
 // A Dehn twist about the tube at the chain's first end: in the slab |y| < w around the cross-section y = 0,
-// x < x_hole, points turn about the tube's core (axis along y) by 2π·twists·s((y + w) / 2w).
+// x < x_hole, points turn about the tube's core (axis along y) by 2π·twists·s((y + w) / 2w). The tube is not
+// round, so the radius is rescaled by the cross-section's radius profile ρ(angle) to stay on the surface.
 struct TubeTwist {
+  static constexpr int kBins = 72;
   double x_hole = 0, cx = 0, cz = 0, w = 0;
   int twists = 1;
+  std::vector<double> radius;  // ρ per angle bin
+  double profile(double angle) const {
+    const double t = (angle + M_PI) / (2 * M_PI) * kBins - 0.5;
+    const int i0 = int(std::floor(t));
+    const double f = t - i0;
+    return (1 - f) * radius[(i0 % kBins + kBins) % kBins] + f * radius[((i0 + 1) % kBins + kBins) % kBins];
+  }
   Eigen::Vector3d operator()(const Eigen::Vector3d& q) const {
     if (q.x() >= x_hole || std::abs(q.y()) >= w) return q;
     const double t = (q.y() + w) / (2 * w), s = t * t * t * (t * (6 * t - 15) + 10);  // smootherstep
-    const double angle = 2 * M_PI * twists * s, c = std::cos(angle), sn = std::sin(angle);
-    const double dx = q.x() - cx, dz = q.z() - cz;
-    return {cx + c * dx - sn * dz, q.y(), cz + sn * dx + c * dz};
+    const double dx = q.x() - cx, dz = q.z() - cz, angle = std::atan2(dz, dx);
+    const double turned = angle + 2 * M_PI * twists * s;
+    const double rho = std::hypot(dx, dz) * profile(std::remainder(turned, 2 * M_PI)) / profile(angle);
+    return {cx + rho * std::cos(turned), q.y(), cz + rho * std::sin(turned)};
   }
 };
 
@@ -75,7 +85,22 @@ TubeTwist find_tube(const std::vector<Eigen::Vector3d>& local, int twists) {
   twist.twists = twists;
   twist.x_hole = 0.5 * (slab[gap - 1].x() + slab[gap].x());
   for (size_t i = 0; i < gap; ++i) twist.cx += slab[i].x() / gap, twist.cz += slab[i].z() / gap;
-  twist.w = 0.6 * (twist.x_hole - slab.front().x());
+  twist.w = 1.2 * (twist.x_hole - slab.front().x());
+  // Radius profile of the tube's cross-section, from A's vertices near it (mean per angle bin).
+  std::vector<double> sum(TubeTwist::kBins, 0), count(TubeTwist::kBins, 0);
+  for (const auto& q : local)
+    if (q.x() < twist.x_hole && std::abs(q.y()) < 0.25 * twist.w) {
+      const double dx = q.x() - twist.cx, dz = q.z() - twist.cz;
+      const int bin = std::min(TubeTwist::kBins - 1, int((std::atan2(dz, dx) + M_PI) / (2 * M_PI) * TubeTwist::kBins));
+      sum[bin] += std::hypot(dx, dz), count[bin] += 1;
+    }
+  twist.radius.resize(TubeTwist::kBins);
+  for (int i = 0; i < TubeTwist::kBins; ++i) {
+    int j = 0;  // nearest non-empty bin
+    while (count[(i + j) % TubeTwist::kBins] == 0 && count[(i - j + TubeTwist::kBins) % TubeTwist::kBins] == 0) ++j;
+    const int k = count[(i + j) % TubeTwist::kBins] > 0 ? (i + j) % TubeTwist::kBins : (i - j + TubeTwist::kBins) % TubeTwist::kBins;
+    twist.radius[i] = sum[k] / count[k];
+  }
   return twist;
 }
 
@@ -122,8 +147,10 @@ const Registration registration{Command{
       sub.add_option("--out", o->out, "output folder (default: example)");
       sub.add_option("--vertices-a", o->vertices_a, "approximate vertex count of A")->check(CLI::Range(500, 2000000));
       sub.add_option("--vertices-b", o->vertices_b, "approximate vertex count of B")->check(CLI::Range(500, 2000000));
-      sub.add_option("--twists", o->twists, "number of Dehn twists about the handle (may be 0 or negative)")
-          ->check(CLI::Range(-5, 5));
+      // Two or more turns in the slab fold the projected map (measured: a 2-fold twist reads as 1), so the
+      // example offers only what it can build faithfully.
+      sub.add_option("--twists", o->twists, "Dehn twists about the handle: -1, 0 or 1 (default 1)")
+          ->check(CLI::Range(-1, 1));
       return [o] { return run_example(*o); };
     }}};
 
