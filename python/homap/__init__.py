@@ -1,0 +1,419 @@
+"""homap: surface map homology inference (SGP 2021, "Surface Map Homology Inference") for numpy users.
+
+Meshes are numpy arrays: ``V`` (n, 3) float64 positions and ``F`` (m, 3) integer, 0-based vertex indices of
+counter-clockwise triangles; surfaces must be closed, connected, oriented and manifold. Maps go A -> B. Vertex and
+face indices follow the arrays' (or the mesh file's) order. 1-forms live on edges ``(i, j)`` with i < j, oriented
+from i to j.
+
+Every function validates its inputs and raises ``ValueError`` naming the argument and the offending element
+(errors detected by the C++ core arrive as ``ValueError`` too, with its message); numerical failures raise
+``RuntimeError``.
+"""
+
+import os
+import time
+
+import numpy as np
+
+from . import _homap
+from . import _validate as _v
+from ._result import Result
+
+__all__ = [
+    "Result", "read_mesh", "write_mesh", "generate", "homology_basis", "harmonic_basis", "homology_coordinates",
+    "shortest_loop_in_class", "cotan_laplacian", "lumped_mass", "laplacian_eigenbasis", "infer", "solve",
+]
+
+_FAMILIES = {"ring-chain": "ring-chain", "ring_chain": "ring-chain", "plate": "plate"}
+_MAP_KEYWORDS = ("vtpm", "v2v", "landmarks", "samples", "fmap", "softmap", "project")
+
+
+def _surface(V, F, name="", source=None):
+    V, F = _v.mesh(V, F, name)
+    return _homap.Surface(V, F, source if source is not None else (name or "surface"))
+
+
+# ---- Meshes -----------------------------------------------------------------------------------------------------
+
+def read_mesh(path):
+    """Reads an OBJ, OFF or PLY file (chosen by extension; polygons are fan-triangulated without renumbering).
+
+    Returns ``(V, F)``: V (n, 3) float64, F (m, 3) int32. The surface is validated (closed, connected, oriented,
+    manifold): a ValueError names the file and the first offending element.
+    """
+    s = _homap.read_surface(_v.existing_file(path, "path"))
+    return np.array(s.V), np.array(s.F)
+
+
+def write_mesh(path, V, F, binary_ply=True):
+    """Writes V (n, 3), F (m, 3) as OBJ, OFF or PLY (by extension), atomically, with exactly round-tripping
+    coordinates."""
+    V, F = _v.mesh(V, F, "")
+    _homap.write_mesh(os.fspath(path), V, F, bool(binary_ply))
+
+
+def generate(genus, vertices=10000, family="ring-chain"):
+    """A procedural closed surface of the given genus (0..64), deterministic for the same arguments.
+
+    family: "ring-chain" (g tori fused in a row, like the paper's double torus) or "plate" (a thick plate with g
+    holes). ``vertices`` is the approximate vertex count (8 .. 20,000,000). Returns ``(V, F)``: V (n, 3)
+    float64, F (m, 3) int32.
+    """
+    genus = _v.integer(genus, "genus", 0, 65)
+    vertices = _v.integer(vertices, "vertices", 8, 20_000_001)
+    if family not in _FAMILIES:
+        raise ValueError(f"family: expected 'ring-chain' or 'plate', got {family!r}")
+    s = _homap.generate_surface(genus, vertices, _FAMILIES[family])
+    return np.array(s.V), np.array(s.F)
+
+
+# ---- Homology ---------------------------------------------------------------------------------------------------
+
+def _root(root, n, name):
+    return -1 if root is None else _v.integer(root, name, 0, n)
+
+
+def _loops(s, loops, name):
+    return _v.vertex_loops(loops, s.num_vertices, name)
+
+
+def homology_basis(V, F, root=None):
+    """Tree-cotree homology basis (Erickson & Whittlesey 2005) rooted at ``root`` (default: the vertex nearest
+    the centroid).
+
+    Returns ``(loops, omega)``: ``loops`` a list of 2g int64 arrays, each a closed vertex sequence (first vertex
+    not repeated; a loop may retrace a tree path, so vertices can repeat), sorted by length; ``omega`` the
+    (2g, 2g) int64 intersection form Ω_ij = ω(a_i, a_j) (antisymmetric, unimodular; on a torus with a =
+    longitude, b = meridian, Ω = [[0, 1], [-1, 0]]).
+    """
+    s = _surface(V, F)
+    loops, omega, _ = _homap.homology_basis(s, None, _root(root, s.num_vertices, "root"))
+    return [np.array(loop, dtype=np.int64) for loop in loops], np.array(omega, dtype=np.int64)
+
+
+def harmonic_basis(V, F, loops=None):
+    """Harmonic cohomology basis dual to a homology basis: 2g closed, co-closed 1-forms α_j with
+    ∮_{loops_i} α_j = δ_ij.
+
+    ``loops``: 2g closed vertex sequences (as returned by homology_basis); None uses homology_basis(V, F).
+    Returns ``(forms, edges)``: forms (n_edges, 2g) float64, the value of each form on each edge; edges
+    (n_edges, 2) int32 with edges[e] = (i, j), i < j, the orientation of edge e.
+    """
+    s = _surface(V, F)
+    if loops is None:
+        loops, _, _ = _homap.homology_basis(s, None, -1)
+    forms, _ = _homap.harmonic_basis(s, _loops(s, loops, "loops"))
+    return np.array(forms), np.array(s.E)
+
+
+def homology_coordinates(V, F, loops, cycle):
+    """Integer coordinates h (2g,) of a closed vertex sequence ``cycle`` in the basis ``loops``:
+    [cycle] = Σ_i h_i [loops_i]."""
+    s = _surface(V, F)
+    basis = _loops(s, loops, "loops")
+    cycle = _v.index_array(cycle, "cycle", (None,), 0, s.num_vertices, "vertex index")
+    return np.array(_homap.homology_coordinates(s, basis, cycle.tolist()), dtype=np.int64)
+
+
+def shortest_loop_in_class(V, F, loops, h, through=None, max_starts=8):
+    """A shortest closed edge loop in the homology class Σ_i h_i [loops_i] (homology-cover Dijkstra).
+
+    ``h``: (2g,) integers. ``through``: a vertex the loop must pass through (then the result is exact); None
+    searches from ``max_starts`` start vertices (0 = all candidates: the globally shortest loop, slower).
+    Returns the loop as a closed vertex sequence (int64 array; empty for h = 0).
+    """
+    s = _surface(V, F)
+    basis = _loops(s, loops, "loops")
+    h = _v.integer_matrix(h, "h", (len(basis),))
+    through = _root(through, s.num_vertices, "through")
+    max_starts = _v.integer(max_starts, "max_starts", 0)
+    return np.array(_homap.shortest_loop_in_class(s, basis, h, through, max_starts), dtype=np.int64)
+
+
+# ---- Operators --------------------------------------------------------------------------------------------------
+
+def cotan_laplacian(V, F):
+    """Cotan Laplacian L (n, n) scipy.sparse.csc_matrix, positive semi-definite (L = d0ᵀ ⋆1 d0)."""
+    return _homap.cotan_laplacian(_surface(V, F))
+
+
+def lumped_mass(V, F):
+    """Lumped (barycentric) vertex areas, (n,) float64: the diagonal of the mass matrix."""
+    return np.array(_homap.lumped_mass(_surface(V, F)))
+
+
+def laplacian_eigenbasis(V, F, k):
+    """The k eigenpairs of L φ = λ M φ with smallest λ (cotan L, lumped M).
+
+    Returns ``(eigenvalues (k,), Phi (n, k))`` sorted by increasing λ, with Φᵀ M Φ = I (pyFM's convention).
+    """
+    s = _surface(V, F)
+    k = _v.integer(k, "k", 1, s.num_vertices)
+    evals, phi = _homap.laplacian_eigenbasis(s, k)
+    return np.array(evals), np.array(phi)
+
+
+# ---- Input maps -------------------------------------------------------------------------------------------------
+
+def _pair(x, name):
+    if _v.is_path(x) or not isinstance(x, (tuple, list)) or len(x) != 2:
+        raise ValueError(f"{name}: expected a pair (A side, B side)")
+    return x
+
+
+def _landmark_indices(x, a, b, name):
+    ia, ib = _pair(x, name)
+    ia = _v.index_array(ia, f"{name}[0]", (None,), 0, a.num_vertices, "vertex index of A")
+    ib = _v.index_array(ib, f"{name}[1]", (None,), 0, b.num_vertices, "vertex index of B")
+    if ia.shape != ib.shape:
+        raise ValueError(f"{name}: {ia.size} landmarks on A but {ib.size} on B; landmarks are paired by position")
+    if ia.size == 0:
+        raise ValueError(f"{name}: no landmarks")
+    return ia, ib
+
+
+def _correspondences(a, b, vertices_a, face_b, uv_b, kind, smoothness, clamped=0):
+    face_a, uv_a = _homap.vertex_points(a, vertices_a)
+    return _homap.correspondence_map(a, b, face_a, uv_a, face_b, uv_b, kind, clamped, smoothness)
+
+
+def _vtpm(a, b, vtpm, smoothness):
+    if _v.is_path(vtpm):
+        return _homap.file_map(a, b, "vtpm", [_v.existing_file(vtpm, "vtpm")], smoothness)
+    face_b, bary = _pair(vtpm, "vtpm")
+    face_b = _v.index_array(face_b, "vtpm[0] (face_b)", (a.num_vertices,), -1, b.num_faces, "face index of B")
+    uv = _v.barycentric(bary, a.num_vertices, "vtpm[1] (bary)")
+    has_image = np.flatnonzero(face_b >= 0).astype(np.int32)
+    if has_image.size == 0:
+        raise ValueError("vtpm: empty map (every face_b is -1)")
+    uv_b, clamped = _homap.clamp_barycentric(uv[has_image])
+    return _correspondences(a, b, has_image, face_b[has_image], uv_b, "vtpm", smoothness, clamped)
+
+
+def _v2v(a, b, v2v, smoothness):
+    if _v.is_path(v2v):
+        return _homap.file_map(a, b, "v2v", [_v.existing_file(v2v, "v2v")], smoothness)
+    target = _v.index_array(v2v, "v2v", (a.num_vertices,), -1, b.num_vertices, "vertex index of B")
+    has_image = np.flatnonzero(target >= 0).astype(np.int32)
+    if has_image.size == 0:
+        raise ValueError("v2v: empty map (every entry is -1)")
+    face_b, uv_b = _homap.vertex_points(b, target[has_image])
+    return _correspondences(a, b, has_image, face_b, uv_b, "v2v", smoothness)
+
+
+def _landmarks(a, b, landmarks, smoothness):
+    if _v.is_path(landmarks):  # one file of 'vertex_A vertex_B' lines
+        return _homap.file_map(a, b, "landmark_pairs", [_v.existing_file(landmarks, "landmarks")], smoothness)
+    pa, pb = _pair(landmarks, "landmarks")
+    if _v.is_path(pa) and _v.is_path(pb):
+        paths = [_v.existing_file(pa, "landmarks[0]"), _v.existing_file(pb, "landmarks[1]")]
+        return _homap.file_map(a, b, "landmarks", paths, smoothness)
+    ia, ib = _landmark_indices(landmarks, a, b, "landmarks")
+    face_b, uv_b = _homap.vertex_points(b, ib)
+    return _correspondences(a, b, ia, face_b, uv_b, "landmarks", smoothness)
+
+
+def _samples(a, b, samples, smoothness):
+    if _v.is_path(samples):
+        return _homap.file_map(a, b, "samples", [_v.existing_file(samples, "samples")], smoothness)
+    if not isinstance(samples, (tuple, list)) or len(samples) != 4:
+        raise ValueError("samples: expected a path or (face_a, bary_a, face_b, bary_b)")
+    fa, ba, fb, bb = samples
+    fa = _v.index_array(fa, "samples[0] (face_a)", (None,), 0, a.num_faces, "face index of A")
+    k = fa.shape[0]
+    if k == 0:
+        raise ValueError("samples: no samples")
+    uva = _v.barycentric(ba, k, "samples[1] (bary_a)")
+    fb = _v.index_array(fb, "samples[2] (face_b)", (k,), 0, b.num_faces, "face index of B")
+    uvb = _v.barycentric(bb, k, "samples[3] (bary_b)")
+    uva, clamped_a = _homap.clamp_barycentric(uva)
+    uvb, clamped_b = _homap.clamp_barycentric(uvb)
+    return _homap.correspondence_map(a, b, fa, uva, fb, uvb, "samples", clamped_a + clamped_b, smoothness)
+
+
+def _dense_or_file(x, name):
+    if _v.is_path(x):
+        return _homap.read_dense_matrix(_v.existing_file(x, name))
+    return _v.real_array(x, name, (None, None))
+
+
+def _fmap(a, b, fmap, smoothness):
+    if _v.is_path(fmap) or isinstance(fmap, np.ndarray):
+        fmap = (fmap, None, None)
+    if not isinstance(fmap, (tuple, list)) or len(fmap) != 3:
+        raise ValueError("fmap: expected C or (C, PhiA, PhiB), each an array or a file path")
+    C, phi_a, phi_b = fmap
+    C = _dense_or_file(C, "fmap[0] (C)")
+    if (phi_a is None) != (phi_b is None):
+        raise ValueError("fmap: give both bases PhiA and PhiB, or neither (then both are Laplacian eigenbases)")
+    if phi_a is None:
+        if C.shape[0] != C.shape[1]:
+            raise ValueError(f"fmap[0] (C): is {C.shape[0]} x {C.shape[1]}; computing the eigenbases needs a "
+                             "square C")
+        k = C.shape[0]
+        for s, side in ((a, "A"), (b, "B")):
+            if not 1 <= k < s.num_vertices:
+                raise ValueError(f"fmap[0] (C): k = {k} eigenfunctions do not fit {side} ({s.num_vertices} vertices)")
+        _, phi_a = _homap.laplacian_eigenbasis(a, k)
+        _, phi_b = _homap.laplacian_eigenbasis(b, k)
+    else:
+        phi_a = _dense_or_file(phi_a, "fmap[1] (PhiA)")
+        phi_b = _dense_or_file(phi_b, "fmap[2] (PhiB)")
+        _v.check_shape(phi_a, "fmap[1] (PhiA)", (a.num_vertices, None))
+        _v.check_shape(phi_b, "fmap[2] (PhiB)", (b.num_vertices, None))
+        if C.shape != (phi_b.shape[1], phi_a.shape[1]):
+            raise ValueError(f"fmap[0] (C): expected shape (k_B, k_A) = ({phi_b.shape[1]}, {phi_a.shape[1]}) for "
+                             f"PhiA {phi_a.shape} and PhiB {phi_b.shape}, got {C.shape}")
+    return _homap.functional_map(a, b, C, phi_a, phi_b, False, smoothness)
+
+
+def _softmap(a, b, softmap, smoothness):
+    if _v.is_path(softmap):
+        return _homap.soft_map_file(a, b, _v.existing_file(softmap, "softmap"), False, smoothness)
+    try:
+        import scipy.sparse as sp
+    except ImportError:  # pragma: no cover
+        raise ValueError("softmap: arrays need scipy.sparse") from None
+    if not sp.issparse(softmap):
+        raise ValueError(f"softmap: expected a scipy.sparse matrix or a .mtx path, got {type(softmap).__name__}")
+    W = sp.coo_matrix(softmap)
+    if W.shape != (b.num_vertices, a.num_vertices):
+        raise ValueError(f"softmap: expected shape (n_B, n_A) = ({b.num_vertices}, {a.num_vertices}), got {W.shape}")
+    if W.dtype.kind not in "fiu":
+        raise ValueError(f"softmap: expected real weights, got dtype {W.dtype}")
+    values = np.asarray(W.data, dtype=np.float64)
+    bad = ~np.isfinite(values) | (values < 0)
+    if bad.any():
+        t = int(np.argmax(bad))
+        raise ValueError(f"softmap: entry ({int(W.row[t])}, {int(W.col[t])}) = {values[t]} is not a finite "
+                         "non-negative weight")
+    return _homap.soft_map(a, b, W.row.astype(np.int32), W.col.astype(np.int32), values, b.num_vertices,
+                           a.num_vertices, False, smoothness)
+
+
+def _projection(a, b, align_landmarks, align_scale, smoothness):
+    files = indices = None
+    if align_landmarks is not None:
+        pa, pb = _pair(align_landmarks, "align_landmarks")
+        if _v.is_path(pa) and _v.is_path(pb):
+            files = [_v.existing_file(pa, "align_landmarks[0]"), _v.existing_file(pb, "align_landmarks[1]")]
+        else:
+            indices = _landmark_indices(align_landmarks, a, b, "align_landmarks")
+            if indices[0].size < 3:
+                raise ValueError(f"align_landmarks: rigid alignment needs at least 3 landmarks, got {indices[0].size}")
+    return _homap.projection_map(a, b, files, indices, bool(align_scale), smoothness)
+
+
+def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, fmap=None, softmap=None,
+          project=False, align_landmarks=None, align_scale=False, objective="alignment", metric="edges",
+          time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness=1e-3):
+    """Infers the homology map A -> B from an input map (the whole method, as ``homap infer``).
+
+    A is (VA (n_A, 3), FA (m_A, 3)), B is (VB (n_B, 3), FB (m_B, 3)); both must have the same genus g.
+    Exactly one map keyword; each takes a file path in the CLI's format or arrays:
+
+    - ``vtpm``: a .vtpm path, or ``(face_b, bary)``: face_b (n_A,) int, the face of B containing vertex i's
+      image (-1 = no image), bary (n_A, 3) float, the image's barycentric weights (w0, w1, w2) of the corners
+      FB[face_b[i]] (rows sum to 1; excursions up to 1e-3 outside the triangle are clamped).
+    - ``v2v``: a path, or (n_A,) int, the vertex of B each vertex of A maps to (-1 = none).
+    - ``landmarks``: ``(ia, ib)`` paired vertex index arrays (k,) on A and B, or ``(path_a, path_b)`` (.pinned
+      or .vts files), or one path of 'vertex_A vertex_B' lines.
+    - ``samples``: a path ('fa ua va fb ub vb' lines), or ``(face_a (k,), bary_a (k, 3), face_b (k,),
+      bary_b (k, 3))`` point correspondences.
+    - ``fmap``: ``(C, PhiA, PhiB)``: C (k_B, k_A) maps A's spectral coefficients to B's (pyFM's FM_12 with
+      mesh1 = A), PhiA (n_A, k_A) M_A-orthonormal, PhiB (n_B, k_B); or C (k, k) alone, with both bases the
+      first k cotan-Laplacian eigenfunctions (laplacian_eigenbasis). Each may be a path (.npy or text). Note:
+      pyFM's point maps ``p2p_21`` go the other way (for each vertex of mesh2, a vertex of mesh1).
+    - ``softmap``: scipy.sparse (n_B, n_A) non-negative weights (row b = weights of B's vertex b over A's
+      vertices), or a Matrix Market path.
+    - ``project=True``: closest-point projection of A's vertices onto B, after a rigid alignment from
+      ``align_landmarks`` (same forms as ``landmarks``; ``align_scale=True`` also fits a uniform scale).
+
+    Options: ``objective`` "alignment" (Eq. 18) or "integral" (Eq. 17); ``metric`` "edges" or "hodge";
+    ``time_limit`` solver seconds (best-so-far and a certified bound on expiry, ``status`` "time_limit");
+    ``root_a``, ``root_b`` tree-cotree roots; ``loops_a``, ``loops_b`` user bases (2g closed vertex sequences);
+    ``smoothness`` weight of the harmonic regularizer in transport.
+
+    Returns a :class:`Result` (the fields of result.json as numpy arrays).
+    """
+    t0 = time.perf_counter()
+    given = {"vtpm": vtpm is not None, "v2v": v2v is not None, "landmarks": landmarks is not None,
+             "samples": samples is not None, "fmap": fmap is not None, "softmap": softmap is not None,
+             "project": bool(project)}
+    chosen = [k for k in _MAP_KEYWORDS if given[k]]
+    if len(chosen) != 1:
+        raise ValueError("infer: exactly one map keyword is needed (vtpm, v2v, landmarks, samples, fmap, softmap "
+                         f"or project=True); {len(chosen)} given" + (f": {', '.join(chosen)}" if chosen else ""))
+    if align_landmarks is not None and not project:
+        raise ValueError("infer: align_landmarks goes with project=True")
+    if objective not in ("alignment", "integral"):
+        raise ValueError(f"objective: expected 'alignment' or 'integral', got {objective!r}")
+    if metric not in ("edges", "hodge"):
+        raise ValueError(f"metric: expected 'edges' or 'hodge', got {metric!r}")
+    time_limit = _v.real(time_limit, "time_limit", 0)
+    smoothness = _v.real(smoothness, "smoothness", 0)
+
+    a = _surface(VA, FA, "A")
+    b = _surface(VB, FB, "B")
+    if a.genus != b.genus:
+        raise ValueError(f"genus mismatch: A has genus {a.genus}, B has genus {b.genus}")
+    root_a = _root(root_a, a.num_vertices, "root_a")
+    root_b = _root(root_b, b.num_vertices, "root_b")
+    loops_a = None if loops_a is None else _loops(a, loops_a, "loops_a")
+    loops_b = None if loops_b is None else _loops(b, loops_b, "loops_b")
+    t_load = time.perf_counter() - t0
+
+    kind = chosen[0]
+    if kind == "vtpm":
+        m = _vtpm(a, b, vtpm, smoothness)
+    elif kind == "v2v":
+        m = _v2v(a, b, v2v, smoothness)
+    elif kind == "landmarks":
+        m = _landmarks(a, b, landmarks, smoothness)
+    elif kind == "samples":
+        m = _samples(a, b, samples, smoothness)
+    elif kind == "fmap":
+        m = _fmap(a, b, fmap, smoothness)
+    elif kind == "softmap":
+        m = _softmap(a, b, softmap, smoothness)
+    else:
+        m = _projection(a, b, align_landmarks, align_scale, smoothness)
+    t_map = time.perf_counter() - t0 - t_load
+
+    text = _homap.infer_json(a, b, m, root_a, root_b, loops_a, loops_b, objective, metric, time_limit, t_load,
+                             t_map)
+    return Result.from_json(text)
+
+
+# ---- Matching ---------------------------------------------------------------------------------------------------
+
+def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True):
+    """Exact symplectic matching (Sec. 5.6): the integer cohomology map M̄ minimizing
+    Σ_j (m̄_j − c_j)ᵀ G (m̄_j − c_j) subject to M̄ Ω_A M̄ᵀ = Ω_B, proven optimal (or best-so-far at the time limit).
+
+    G (n, n) symmetric positive definite, C (n, n) real target, omega_a and omega_b (n, n) integer,
+    antisymmetric and unimodular; n = 2g.
+
+    Returns a dict: "cohomology_map" and "homology_map" (M = M̄⁻ᵀ) (n, n) int64, "objective", "lower_bound",
+    "status" ("optimal" | "time_limit"), "nodes", "runner_up" (None or {"cohomology_map", "objective"}),
+    "runner_up_lower_bound", "runner_up_proven", "unit" (det(G)^{1/n}), "seconds".
+    """
+    G = _v.real_array(G, "G", (None, None))
+    n = G.shape[0]
+    if G.shape != (n, n) or n == 0 or n % 2:
+        raise ValueError(f"G: expected an (n, n) matrix with n = 2g > 0, got shape {G.shape}")
+    if not np.allclose(G, G.T, rtol=1e-12, atol=0):
+        raise ValueError("G: not symmetric")
+    C = _v.real_array(C, "C", (n, n))
+    omega_a = _v.integer_matrix(omega_a, "omega_a", (n, n))
+    omega_b = _v.integer_matrix(omega_b, "omega_b", (n, n))
+    for om, name in ((omega_a, "omega_a"), (omega_b, "omega_b")):
+        if (om != -om.T).any():
+            raise ValueError(f"{name}: not antisymmetric")
+    time_limit = _v.real(time_limit, "time_limit", 0)
+    out = _homap.solve(G, C, omega_a, omega_b, time_limit, bool(runner_up))
+    for key in ("cohomology_map", "homology_map"):
+        out[key] = np.asarray(out[key], dtype=np.int64)
+    if out["runner_up"] is not None:
+        out["runner_up"]["cohomology_map"] = np.asarray(out["runner_up"]["cohomology_map"], dtype=np.int64)
+    return out

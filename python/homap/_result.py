@@ -1,0 +1,77 @@
+"""The result of homap.infer: the fields of result.json (docs/result-format.md) as numpy arrays."""
+
+import json
+
+import numpy as np
+
+_INT_MATRICES = ("homology_map", "cohomology_map", "intersection_form_a", "intersection_form_b")
+_REAL_MATRICES = ("unconstrained_cohomology_map", "period_matrix")
+
+
+def _int_matrix(rows):
+    return np.array(rows, dtype=np.int64).reshape(len(rows), -1)
+
+
+def _real_matrix(rows):
+    return np.array(rows, dtype=np.float64).reshape(len(rows), -1)
+
+
+class Result:
+    """Homology map A -> B and everything `homap infer` writes to result.json.
+
+    With n = 2g:
+
+    - ``genus``: g
+    - ``homology_map``: (n, n) int64 M, coordinates on A's basis -> coordinates on B's basis; Mᵀ Ω_B M = Ω_A
+    - ``cohomology_map``: (n, n) int64 M̄ = M⁻ᵀ
+    - ``intersection_form_a``, ``intersection_form_b``: (n, n) int64 Ω_A, Ω_B
+    - ``basis_a``, ``basis_b``: lists of n int64 arrays, closed vertex sequences (first vertex not repeated)
+    - ``unconstrained_cohomology_map``: (n, n) float64 real least-squares solution C
+    - ``period_matrix``: (n, n) float64, Eq. (16) before rounding
+    - ``objective``, ``lower_bound``, ``residual_constant``, ``runner_up_lower_bound``: floats
+    - ``status``: "optimal" or "time_limit"
+    - ``runner_up``: None or dict {"cohomology_map": (n, n) int64, "objective": float}
+    - ``settings``, ``solver`` (with "gram" as an (n, n) array), ``map``, ``harmonic_residuals``, ``timings``:
+      dicts
+
+    ``to_dict()`` returns the plain JSON object (identical to the CLI's result.json apart from timings).
+    """
+
+    def __init__(self, data):
+        self._data = data
+        for key, value in data.items():
+            if key in _INT_MATRICES:
+                value = _int_matrix(value)
+            elif key in _REAL_MATRICES:
+                value = _real_matrix(value)
+            elif key in ("basis_a", "basis_b"):
+                value = [np.array(loop, dtype=np.int64) for loop in value]
+            elif key == "runner_up" and value is not None:
+                value = {"cohomology_map": _int_matrix(value["cohomology_map"]), "objective": value["objective"]}
+            elif key == "solver":
+                value = dict(value, gram=_real_matrix(value["gram"]))
+            elif isinstance(value, dict):
+                value = dict(value)
+            setattr(self, key, value)
+
+    @classmethod
+    def from_json(cls, text):
+        """A Result from result.json text (e.g. written by `homap infer`)."""
+        return cls(json.loads(text))
+
+    @classmethod
+    def load(cls, path):
+        """A Result from a result.json file."""
+        with open(path, encoding="utf-8") as f:
+            return cls.from_json(f.read())
+
+    def to_dict(self):
+        """The result as plain JSON data (lists, numbers, strings), keys as in result.json."""
+        return json.loads(json.dumps(self._data))
+
+    def to_json(self, indent=1):
+        return json.dumps(self._data, indent=indent) + "\n"
+
+    def __repr__(self):
+        rows = "\n".join("  " + " ".join(f"{x:3d}" for x in row) for row in self.homology_map)
+        return f"<homap.Result genus {self.genus}, status {self.status}, homology map\n{rows}>"

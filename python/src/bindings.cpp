@@ -1,0 +1,322 @@
+// The pybind11 extension `homap._homap`: a thin layer over the C++ library. Input validation with friendly
+// messages lives in the pure-Python package; here arrays are converted (numpy <-> Eigen) and C++ errors are
+// translated (InputError -> ValueError, NumericalError -> RuntimeError, both with the C++ message).
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "homap/error.h"
+#include "homap/generate.h"
+#include "homap/harmonic.h"
+#include "homap/homology.h"
+#include "homap/infer.h"
+#include "homap/io.h"
+#include "homap/maps.h"
+#include "homap/matching.h"
+#include "homap/operators.h"
+#include "homap/paths.h"
+
+namespace py = pybind11;
+using namespace homap;
+
+namespace {
+
+using VectorXi = Eigen::Matrix<Index, Eigen::Dynamic, 1>;
+using MatrixX2d = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
+using VertexLoops = std::vector<std::vector<Index>>;
+
+std::vector<SurfacePoint> surface_points(const VectorXi& face, const MatrixX2d& uv) {
+  if (face.size() != uv.rows()) throw InputError("surface points: face and uv arrays differ in length");
+  std::vector<SurfacePoint> points(size_t(face.size()));
+  for (Index i = 0; i < face.size(); ++i) points[size_t(i)] = {face[i], uv(i, 0), uv(i, 1)};
+  return points;
+}
+
+TransportOptions transport_options(double smoothness) {
+  TransportOptions options;
+  options.smoothness_weight = smoothness;
+  return options;
+}
+
+VertexLoops vertex_loops(const Surface& s, const HomologyBasis& basis) {
+  VertexLoops loops;
+  for (const Loop& loop : basis.loops) loops.push_back(loop_vertices(s, loop));
+  return loops;
+}
+
+HomologyBasis basis_of(const Surface& s, const std::optional<VertexLoops>& loops, Index root) {
+  if (loops) return basis_from_vertex_loops(s, *loops);
+  return tree_cotree_basis(s, {root});
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_homap, m) {
+  m.doc() = "homap C++ core (use the `homap` package, which validates inputs, instead of this module)";
+
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const NumericalError& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+    }
+  });
+
+  // ---- Surfaces and I/O ---------------------------------------------------------------------------------
+  py::class_<Surface>(m, "Surface")
+      .def(py::init<MatrixX3d, MatrixX3i, std::string>(), py::arg("V"), py::arg("F"), py::arg("source") = "")
+      .def_property_readonly("V", &Surface::V)
+      .def_property_readonly("F", &Surface::F)
+      .def_property_readonly("E", &Surface::E)
+      .def_property_readonly("source", &Surface::source)
+      .def_property_readonly("genus", &Surface::genus)
+      .def_property_readonly("num_vertices", &Surface::num_vertices)
+      .def_property_readonly("num_faces", &Surface::num_faces)
+      .def_property_readonly("num_edges", &Surface::num_edges);
+
+  m.def("read_mesh_arrays", [](const std::string& path) {
+    MeshArrays mesh = read_mesh_arrays(path);
+    return py::make_tuple(std::move(mesh.V), std::move(mesh.F));
+  });
+  m.def("read_surface", &read_surface);
+  m.def("write_mesh", &write_mesh, py::arg("path"), py::arg("V"), py::arg("F"), py::arg("binary_ply") = true);
+  m.def("read_vertex_loops", &read_vertex_loops);
+  m.def("generate_surface", [](int genus, Index vertices, const std::string& family) {
+    GenerateOptions options;
+    options.genus = genus;
+    options.target_vertices = vertices;
+    options.family = family == "plate" ? SurfaceFamily::PerforatedPlate : SurfaceFamily::RingChain;
+    return generate_surface(options);
+  });
+
+  // ---- Operators --------------------------------------------------------------------------------------------
+  m.def("cotan_laplacian", &cotan_laplacian);
+  m.def("lumped_mass", &lumped_mass);
+  m.def("laplacian_eigenbasis", [](const Surface& s, Index k) {
+    Eigen::VectorXd eigenvalues;
+    Eigen::MatrixXd phi = laplacian_eigenbasis(s, k, &eigenvalues);
+    return py::make_tuple(std::move(eigenvalues), std::move(phi));
+  });
+
+  // ---- Homology and harmonic bases ----------------------------------------------------------------------------
+  m.def("homology_basis", [](const Surface& s, std::optional<VertexLoops> loops, Index root) {
+    const HomologyBasis basis = basis_of(s, loops, root);
+    return py::make_tuple(vertex_loops(s, basis), basis.intersection_form, basis.root);
+  });
+  m.def("harmonic_basis", [](const Surface& s, const VertexLoops& loops) {
+    const HarmonicBasis h = harmonic_basis(s, basis_from_vertex_loops(s, loops));
+    py::dict residuals;
+    residuals["closedness"] = h.closedness_residual;
+    residuals["coclosedness"] = h.coclosedness_residual;
+    residuals["duality"] = h.duality_residual;
+    return py::make_tuple(h.forms, residuals);
+  });
+  m.def("homology_coordinates", [](const Surface& s, const VertexLoops& basis_loops, const std::vector<Index>& c) {
+    return homology_coordinates(s, basis_from_vertex_loops(s, basis_loops), loop_from_vertices(s, c));
+  });
+  m.def(
+      "shortest_loop_in_class",
+      [](const Surface& s, const VertexLoops& basis_loops, const Eigen::VectorXi& h, Index through, int max_starts) {
+        const HomologyBasis basis = basis_from_vertex_loops(s, basis_loops);
+        LoopSearchOptions options;
+        options.max_starts = max_starts;
+        const Loop loop = shortest_loop_in_class(s, basis, h, through, options);
+        return loop_vertices(s, loop);
+      },
+      py::call_guard<py::gil_scoped_release>());
+
+  // ---- Input maps (each keeps both surfaces alive) --------------------------------------------------------------
+  py::class_<InputMap>(m, "InputMap");
+  const auto keep_surfaces = py::keep_alive<0, 1>();
+  const auto keep_b = py::keep_alive<0, 2>();
+  m.def(
+      "vertex_points",
+      [](const Surface& s, const VectorXi& vertices) {
+        VectorXi face(vertices.size());
+        MatrixX2d uv(vertices.size(), 2);
+        for (Index i = 0; i < vertices.size(); ++i) {
+          const SurfacePoint p = vertex_point(s, vertices[i]);
+          face[i] = p.face, uv(i, 0) = p.u, uv(i, 1) = p.v;
+        }
+        return py::make_tuple(face, uv);
+      },
+      "Surface points (face, uv) of vertices: a corner of one incident face, as the C++ readers use.");
+  m.def(
+      "clamp_barycentric",
+      [](MatrixX2d uv) {
+        Index clamped = 0;
+        for (Index i = 0; i < uv.rows(); ++i) {
+          const auto c = clamp_barycentric(uv(i, 0), uv(i, 1));
+          if (!c)
+            throw InputError("point " + std::to_string(i) + ": barycentric coordinates are outside the triangle by "
+                             "more than 1e-3");
+          clamped += *c;
+        }
+        return py::make_tuple(uv, clamped);
+      },
+      "Clamps (u, v) rows within 1e-3 of the triangle into it; returns (uv, number clamped).");
+  m.def(
+      "correspondence_map",
+      [](const Surface& a, const Surface& b, const VectorXi& face_a, const MatrixX2d& uv_a, const VectorXi& face_b,
+         const MatrixX2d& uv_b, const std::string& kind, Index clamped, double smoothness) {
+        Correspondences pairs{surface_points(face_a, uv_a), surface_points(face_b, uv_b)};
+        return make_correspondence_map(a, b, std::move(pairs), kind, clamped, transport_options(smoothness));
+      },
+      keep_surfaces, keep_b);
+  m.def(
+      "file_map",
+      [](const Surface& a, const Surface& b, const std::string& kind, const std::vector<std::string>& paths,
+         double smoothness) -> std::unique_ptr<InputMap> {
+        const TransportOptions t = transport_options(smoothness);
+        if (kind == "vtpm") return vtpm_map(a, b, paths.at(0), t);
+        if (kind == "v2v") return v2v_map(a, b, paths.at(0), t);
+        if (kind == "samples") return samples_map(a, b, paths.at(0), t);
+        if (kind == "landmarks") return landmark_map(a, b, paths.at(0), paths.at(1), t);
+        if (kind == "landmark_pairs") return landmark_map(a, b, paths.at(0), t);
+        throw InputError("unknown map file kind '" + kind + "'");
+      },
+      keep_surfaces, keep_b);
+  m.def(
+      "functional_map",
+      [](const Surface& a, const Surface& b, Eigen::MatrixXd C, Eigen::MatrixXd phi_a, Eigen::MatrixXd phi_b,
+         bool transposed, double smoothness) {
+        FunctionalMapOptions options;
+        options.transposed = transposed;
+        options.transport = transport_options(smoothness);
+        return make_functional_map(a, b, std::move(C), std::move(phi_a), std::move(phi_b), options);
+      },
+      keep_surfaces, keep_b);
+  m.def(
+      "functional_map_files",
+      [](const Surface& a, const Surface& b, const std::string& c_path, const std::string& phi_a,
+         const std::string& phi_b, bool transposed, double smoothness) {
+        FunctionalMapOptions options;
+        options.transposed = transposed;
+        options.transport = transport_options(smoothness);
+        return functional_map(a, b, c_path, phi_a, phi_b, options);
+      },
+      keep_surfaces, keep_b);
+  m.def("read_dense_matrix", &read_dense_matrix);
+  m.def(
+      "soft_map",
+      [](const Surface& a, const Surface& b, const VectorXi& rows, const VectorXi& cols, const Eigen::VectorXd& values,
+         Index n_rows, Index n_cols, bool transposed, double smoothness) {
+        if (rows.size() != cols.size() || rows.size() != values.size())
+          throw InputError("soft map: rows, cols and values differ in length");
+        std::vector<Eigen::Triplet<double>> triplets;
+        triplets.reserve(size_t(values.size()));
+        for (Index t = 0; t < values.size(); ++t) triplets.emplace_back(rows[t], cols[t], values[t]);
+        SparseMatrix W(n_rows, n_cols);
+        W.setFromTriplets(triplets.begin(), triplets.end());
+        SoftMapOptions options;
+        options.transposed = transposed;
+        options.transport = transport_options(smoothness);
+        return make_soft_map(a, b, std::move(W), options, "softmap");
+      },
+      keep_surfaces, keep_b);
+  m.def(
+      "soft_map_file",
+      [](const Surface& a, const Surface& b, const std::string& path, bool transposed, double smoothness) {
+        SoftMapOptions options;
+        options.transposed = transposed;
+        options.transport = transport_options(smoothness);
+        return soft_map(a, b, path, options);
+      },
+      keep_surfaces, keep_b);
+  m.def(
+      "projection_map",
+      [](const Surface& a, const Surface& b, std::optional<std::vector<std::string>> landmark_files,
+         std::optional<std::pair<VectorXi, VectorXi>> landmark_vertices, bool with_scale, double smoothness) {
+        ProjectionOptions options;
+        options.with_scale = with_scale;
+        options.transport = transport_options(smoothness);
+        if (landmark_files) options.align_with = read_landmarks(landmark_files->at(0), landmark_files->at(1), a, b);
+        if (landmark_vertices) {
+          Correspondences pairs;
+          for (Index i = 0; i < landmark_vertices->first.size(); ++i) {
+            pairs.on_a.push_back(vertex_point(a, landmark_vertices->first[i]));
+            pairs.on_b.push_back(vertex_point(b, landmark_vertices->second[i]));
+          }
+          options.align_with = std::move(pairs);
+        }
+        return projection_map(a, b, options);
+      },
+      keep_surfaces, keep_b);
+
+  // ---- The whole method ----------------------------------------------------------------------------------------
+  m.def(
+      "infer_json",
+      [](const Surface& a, const Surface& b, const InputMap& map, Index root_a, Index root_b,
+         std::optional<VertexLoops> loops_a, std::optional<VertexLoops> loops_b, const std::string& objective,
+         const std::string& metric, double time_limit, double load_seconds, double map_seconds) {
+        const auto t0 = std::chrono::steady_clock::now();
+        if (a.genus() != b.genus())
+          throw InputError("genus mismatch: A (" + a.source() + ") has genus " + std::to_string(a.genus()) +
+                           ", B (" + b.source() + ") has genus " + std::to_string(b.genus()));
+        InferOptions options;
+        options.basis_a.root = root_a;
+        options.basis_b.root = root_b;
+        options.loops_a = std::move(loops_a);
+        options.loops_b = std::move(loops_b);
+        options.objective = parse_objective(objective);
+        options.metric = parse_form_metric(metric);
+        options.matching.time_limit = time_limit;
+        InferResult r = infer_homology_map(a, b, map, options);
+        // Same bookkeeping as `homap infer`: map construction counts as loading and as transport.
+        r.timings.load = load_seconds + map_seconds;
+        r.timings.transport += map_seconds;
+        r.timings.total = load_seconds + map_seconds +
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return result_json(r, a, b);
+      },
+      py::call_guard<py::gil_scoped_release>());
+
+  m.def(
+      "solve",
+      [](Eigen::MatrixXd gram, Eigen::MatrixXd target, MatrixXi omega_a, MatrixXi omega_b, double time_limit,
+         bool runner_up) {
+        MatchingProblem problem{std::move(gram), std::move(target), std::move(omega_a), std::move(omega_b)};
+        MatchingOptions options;
+        options.time_limit = time_limit;
+        options.runner_up = runner_up;
+        MatchingResult r;
+        {
+          py::gil_scoped_release release;
+          r = solve_symplectic_matching(problem, options);
+        }
+        py::dict out;
+        out["cohomology_map"] = r.cohomology_map;
+        out["homology_map"] = r.homology_map;
+        out["objective"] = r.objective;
+        out["lower_bound"] = r.lower_bound;
+        out["status"] = to_string(r.status);
+        out["nodes"] = r.nodes;
+        if (r.runner_up) {
+          py::dict ru;
+          ru["cohomology_map"] = *r.runner_up;
+          ru["objective"] = r.runner_up_objective;
+          out["runner_up"] = ru;
+        } else {
+          out["runner_up"] = py::none();
+        }
+        out["runner_up_lower_bound"] = r.runner_up_objective;
+        out["runner_up_proven"] = r.runner_up_proven;
+        out["unit"] = r.unit;
+        out["seconds"] = r.seconds;
+        return out;
+      },
+      py::arg("gram"), py::arg("target"), py::arg("omega_a"), py::arg("omega_b"), py::arg("time_limit") = 60.0,
+      py::arg("runner_up") = true);
+  m.def("matching_objective", [](Eigen::MatrixXd gram, Eigen::MatrixXd target, const MatrixXi& cohomology_map) {
+    const MatchingProblem problem{std::move(gram), std::move(target), {}, {}};
+    return matching_objective(problem, cohomology_map);
+  });
+}
