@@ -2,34 +2,16 @@
 // Run: build/bench/bench_report   (counters: MB = file size, bytes_per_element = size / (|V| + |F|) per side)
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <filesystem>
 
 #include "homap/report.h"
+#include "../tests/test_meshes.h"
 
 namespace {
 
-homap::Surface grid_torus(int nu, int nv) {
-  homap::MatrixX3d V(nu * nv, 3);
-  homap::MatrixX3i F(2 * nu * nv, 3);
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      const double a = 2 * M_PI * i / nu, b = 2 * M_PI * j / nv;
-      V.row(i * nv + j) << (2 + 0.7 * std::cos(b)) * std::cos(a), (2 + 0.7 * std::cos(b)) * std::sin(a), 0.7 * std::sin(b);
-    }
-  int f = 0;
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      const int p = i * nv + j, q = ((i + 1) % nu) * nv + j, pr = i * nv + (j + 1) % nv, qr = ((i + 1) % nu) * nv + (j + 1) % nv;
-      F.row(f++) << p, q, qr;
-      F.row(f++) << p, qr, pr;
-    }
-  return homap::Surface(V, F, "grid_torus");
-}
-
 void BM_WriteReport(benchmark::State& state) {
   const int nu = int(state.range(0)), nv = nu / 2;
-  const homap::Surface s = grid_torus(nu, nv);
+  const homap::Surface s = homap::test::grid_torus(nu, nv);
   homap::ReportInputs in;
   in.a = in.b = &s;
   std::vector<homap::Index> longitude, meridian;
