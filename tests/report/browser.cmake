@@ -6,4 +6,6 @@ add_test(NAME report_browser COMMAND ${HOMAP_NODE} ${CMAKE_CURRENT_LIST_DIR}/bro
                                      --out ${CMAKE_BINARY_DIR}/report-browser)
 add_test(NAME report_browser_infer COMMAND ${HOMAP_NODE} ${CMAKE_CURRENT_LIST_DIR}/browser_test.mjs ${_browser_args}
                                            --out ${CMAKE_BINARY_DIR}/report-browser-infer --infer)
-set_tests_properties(report_browser report_browser_infer PROPERTIES LABELS "report;browser" TIMEOUT 600)
+# One Chromium at a time (2 cores; SwiftShader renders on the CPU), and no concurrent npm ci fallback.
+set_tests_properties(report_browser report_browser_infer PROPERTIES LABELS "report;browser" TIMEOUT 600
+                     RESOURCE_LOCK homap_chromium)
