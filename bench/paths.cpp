@@ -1,9 +1,10 @@
 // Homology-constrained shortest loops on the reference meshes: for every basis class, the loop through the
 // root, the default sampled global search and (with --exact) the provably shortest loop. Plain program:
 //   bench_paths [--exact] [--runs N] [mesh ...]   (default: every reference mesh in ../shared/data/reference)
-// Prints one Markdown table row per mesh: medians over N runs, summed over the 2g basis classes.
+// Prints one Markdown table row per mesh: CPU seconds (median over N runs) and total length, summed over the 2g
+// basis classes.
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -13,9 +14,8 @@
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+// Process CPU time: the searches are single-threaded, and CPU time is robust to other load on a shared machine.
+double cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 double median(std::vector<double> x) {
   std::sort(x.begin(), x.end());
@@ -37,12 +37,12 @@ Measurement run_classes(const homap::Surface& s, const homap::HomologyBasis& bas
     homap::LoopSearchStats stats;
     options.stats = &stats;
     double length = 0;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpu_seconds();
     for (int i = 0; i < int(basis.loops.size()); ++i)
       length += homap::path_length(
           s, homap::shortest_loop_in_class(s, basis, cochains, Eigen::VectorXi::Unit(int(basis.loops.size()), i),
                                            through, options));
-    times.push_back(seconds_since(t0));
+    times.push_back(cpu_seconds() - t0);
     m.length = length;
     m.states = stats.states;
   }
@@ -81,9 +81,9 @@ int main(int argc, char** argv) {
     try {
       const homap::Surface s = homap::read_surface(path);
       const homap::HomologyBasis basis = homap::tree_cotree_basis(s);
-      const auto t0 = std::chrono::steady_clock::now();
+      const double t0 = cpu_seconds();
       const homap::PeriodCochains cochains = homap::period_cochains(s, basis);
-      const double t_cochains = seconds_since(t0);
+      const double t_cochains = cpu_seconds() - t0;
       double basis_length = 0;
       for (const auto& loop : basis.loops) basis_length += homap::path_length(s, loop);
       const Measurement root = run_classes(s, basis, cochains, basis.root, {}, runs);
