@@ -198,6 +198,67 @@ class StateTable {
   int shift_ = 64;
 };
 
+/// The settled-or-labelled states of one search, indexed densely in creation order, with the state budget and
+/// the work counters (added to `stats` on every exit, including the budget error).
+class StateStore {
+ public:
+  StateStore(const Surface& s, std::size_t max_states, const std::string& what, LoopSearchStats* stats)
+      : s_(s), nv_(std::uint64_t(s.num_vertices())), max_states_(max_states), what_(what), stats_(stats) {}
+  ~StateStore() {
+    if (stats_) {
+      ++stats_->searches;
+      stats_->states += vertex.size();
+    }
+  }
+  std::uint64_t key(int p, Index v) const { return std::uint64_t(p) * nv_ + std::uint64_t(v); }
+  std::int32_t find(int p, Index v) const { return table_.find(key(p, v)); }
+  std::int32_t create(Index v, int p, double d, std::int32_t par, Index h) {
+    if (vertex.size() >= max_states_)
+      throw NumericalError(fmt::format(
+          "{}: the homology-cover search exceeded its budget of {} states before reaching the requested class "
+          "(surface '{}', {} vertices); raise LoopSearchOptions::max_states or ask for a class with shorter "
+          "representatives",
+          what_, max_states_, s_.source(), s_.num_vertices()));
+    const auto id = std::int32_t(vertex.size());
+    vertex.push_back(v);
+    period.push_back(p);
+    dist.push_back(d);
+    parent.push_back(par);
+    via.push_back(h);
+    settled.push_back(0);
+    table_.insert(key(p, v), id);
+    return id;
+  }
+  /// Lowers the distance of state u if d improves it and u is not settled; true when it did.
+  bool relax(std::int32_t u, double d, std::int32_t par, Index h) {
+    if (settled[u] || d >= dist[u]) return false;
+    dist[u] = d;
+    parent[u] = par;
+    via[u] = h;
+    return true;
+  }
+  /// Halfedges of the tree path from the root state to state t.
+  Path tree_path(std::int32_t t) const {
+    Path path;
+    for (; parent[t] >= 0; t = parent[t]) path.push_back(via[t]);
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+  std::vector<Index> vertex, via;  // via: halfedge that reached the state
+  std::vector<std::int32_t> parent, period;
+  std::vector<double> dist;
+  std::vector<char> settled;
+
+ private:
+  const Surface& s_;
+  std::uint64_t nv_;
+  std::size_t max_states_;
+  const std::string& what_;
+  LoopSearchStats* stats_;
+  StateTable table_;
+};
+
 }  // namespace
 
 std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGraph& graph,
@@ -209,7 +270,6 @@ std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGra
                                               std::size_t max_states, const std::string& what,
                                               LoopSearchStats* stats) {
   const int n = int(target_periods.size());
-  const std::uint64_t nv = std::uint64_t(s.num_vertices());
   PeriodTable periods(n, target_periods);
   // A* bound: plain distance to the goal, and for every period still wrong the detour through its support.
   auto lower_bound = [&](Index w, int q) {
@@ -223,63 +283,21 @@ std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGra
   };
   const int zero = periods.intern(std::vector<int>(n, 0));
   const int target = periods.intern(std::vector<int>(target_periods.data(), target_periods.data() + n));
-  const std::uint64_t goal_key = std::uint64_t(target) * nv + std::uint64_t(to);
-
-  // State arrays, indexed densely in creation order.
-  std::vector<Index> vertex, via;  // via: halfedge that reached the state
-  std::vector<std::int32_t> parent, period;
-  std::vector<double> dist;
-  std::vector<char> settled;
-  StateTable table;
-  struct Count {  // adds this search's work to `stats` on every exit, including the budget error
-    LoopSearchStats* stats;
-    const std::vector<Index>& states;
-    ~Count() {
-      if (stats) {
-        ++stats->searches;
-        stats->states += states.size();
-      }
-    }
-  } count{stats, vertex};
-  auto create = [&](Index v, int p, double d, std::int32_t par, Index h, std::uint64_t key) {
-    if (vertex.size() >= max_states)
-      throw NumericalError(fmt::format(
-          "{}: the homology-cover search exceeded its budget of {} states before reaching the requested class "
-          "(surface '{}', {} vertices); raise LoopSearchOptions::max_states or ask for a class with shorter "
-          "representatives",
-          what, max_states, s.source(), s.num_vertices()));
-    const auto id = std::int32_t(vertex.size());
-    vertex.push_back(v);
-    period.push_back(p);
-    dist.push_back(d);
-    parent.push_back(par);
-    via.push_back(h);
-    settled.push_back(0);
-    table.insert(key, id);
-    return id;
-  };
+  StateStore states(s, max_states, what, stats);
 
   using Item = std::pair<double, std::int32_t>;  // (dist + lower bound, state)
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  const std::uint64_t start_key = std::uint64_t(zero) * nv + std::uint64_t(from);
-  queue.emplace(lower_bound(from, zero), create(from, zero, 0.0, -1, -1, start_key));
+  queue.emplace(lower_bound(from, zero), states.create(from, zero, 0.0, -1, -1));
   while (!queue.empty()) {
     const auto [f, id] = queue.top();
     queue.pop();
-    if (settled[id]) continue;
+    if (states.settled[id]) continue;
     if (f >= length_bound) return std::nullopt;
-    settled[id] = 1;
-    const Index v = vertex[id];
-    const int p = period[id];
-    const double d = dist[id];
-    if (std::uint64_t(p) * nv + std::uint64_t(v) == goal_key) {
-      CoverSearchResult result;
-      result.length = d;
-      result.states = vertex.size();
-      for (std::int32_t t = id; parent[t] >= 0; t = parent[t]) result.path.push_back(via[t]);
-      std::reverse(result.path.begin(), result.path.end());
-      return result;
-    }
+    states.settled[id] = 1;
+    const Index v = states.vertex[id];
+    const int p = states.period[id];
+    const double d = states.dist[id];
+    if (p == target && v == to) return CoverSearchResult{states.tree_path(id), d, states.vertex.size()};
     for (Index t = graph.out_offset[v]; t < graph.out_offset[v + 1]; ++t) {
       const Index h = graph.out_halfedge[t];
       const Index w = s.head(h);
@@ -289,16 +307,11 @@ std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGra
       const double dw = d + graph.edge_length[e];
       const double fw = dw + lower_bound(w, q);
       if (fw >= length_bound) continue;
-      const std::uint64_t key = std::uint64_t(q) * nv + std::uint64_t(w);
-      std::int32_t u = table.find(key);
+      std::int32_t u = states.find(q, w);
       if (u < 0) {
-        u = create(w, q, dw, id, h, key);
-      } else if (settled[u] || dw >= dist[u]) {
+        u = states.create(w, q, dw, id, h);
+      } else if (!states.relax(u, dw, id, h)) {
         continue;
-      } else {
-        dist[u] = dw;
-        parent[u] = id;
-        via[u] = h;
       }
       queue.emplace(fw, u);
     }
@@ -313,46 +326,12 @@ std::optional<CoverSearchResult> cover_loop_search(const Surface& s, const Surfa
                                                    std::size_t max_states, const std::string& what,
                                                    LoopSearchStats* stats) {
   const int n = int(target_periods.size());
-  const std::uint64_t nv = std::uint64_t(s.num_vertices());
   PeriodTable periods(n, target_periods);
   const int zero = periods.intern(std::vector<int>(n, 0));
-
-  std::vector<Index> vertex, via;
-  std::vector<std::int32_t> parent, period;
-  std::vector<double> dist;
-  std::vector<char> settled;
-  StateTable table;
-  struct Count {
-    LoopSearchStats* stats;
-    const std::vector<Index>& states;
-    ~Count() {
-      if (stats) {
-        ++stats->searches;
-        stats->states += states.size();
-      }
-    }
-  } count{stats, vertex};
-  auto key_of = [&](int p, Index v) { return std::uint64_t(p) * nv + std::uint64_t(v); };
-  auto create = [&](Index v, int p, double d, std::int32_t par, Index h) {
-    if (vertex.size() >= max_states)
-      throw NumericalError(fmt::format(
-          "{}: the homology-cover search exceeded its budget of {} states before reaching the requested class "
-          "(surface '{}', {} vertices); raise LoopSearchOptions::max_states or ask for a class with shorter "
-          "representatives",
-          what, max_states, s.source(), s.num_vertices()));
-    const auto id = std::int32_t(vertex.size());
-    vertex.push_back(v);
-    period.push_back(p);
-    dist.push_back(d);
-    parent.push_back(par);
-    via.push_back(h);
-    settled.push_back(0);
-    table.insert(key_of(p, v), id);
-    return id;
-  };
+  StateStore states(s, max_states, what, stats);
   auto settled_state = [&](int p, Index v) {
-    const std::int32_t id = table.find(key_of(p, v));
-    return id >= 0 && settled[id] ? id : -1;
+    const std::int32_t id = states.find(p, v);
+    return id >= 0 && states.settled[id] ? id : -1;
   };
 
   // Deck symmetry: d(x, (start, p*)) = d(x - p*, (start, 0)), so one Dijkstra tree from (start, 0) serves as both
@@ -362,15 +341,15 @@ std::optional<CoverSearchResult> cover_loop_search(const Surface& s, const Surfa
   Index best_edge = -1;
   using Item = std::pair<double, std::int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  queue.emplace(0.0, create(start, zero, 0.0, -1, -1));
+  queue.emplace(0.0, states.create(start, zero, 0.0, -1, -1));
   while (!queue.empty()) {
     const auto [d, id] = queue.top();
     queue.pop();
-    if (settled[id]) continue;
+    if (states.settled[id]) continue;
     if (2 * d >= best) break;
-    settled[id] = 1;
-    const Index v = vertex[id];
-    const int p = period[id];
+    states.settled[id] = 1;
+    const Index v = states.vertex[id];
+    const int p = states.period[id];
     for (Index t = graph.out_offset[v]; t < graph.out_offset[v + 1]; ++t) {
       const Index h = graph.out_halfedge[t];
       const Index w = s.head(h);
@@ -379,39 +358,31 @@ std::optional<CoverSearchResult> cover_loop_search(const Surface& s, const Surfa
       const int q = cochains.offset[e] == cochains.offset[e + 1] ? p : periods.step(p, e, s.sign(h), cochains);
       const double dw = d + graph.edge_length[e];
       // Forward: this state, then h, then the mirror of (w, q) backwards to the goal.
-      if (const std::int32_t m = settled_state(periods.shifted(q, -1), w); m >= 0 && dw + dist[m] < best) {
-        best = dw + dist[m];
+      if (const std::int32_t m = settled_state(periods.shifted(q, -1), w); m >= 0 && dw + states.dist[m] < best) {
+        best = dw + states.dist[m];
         best_forward = id, best_backward = m, best_edge = h;
       }
       // Backward: this state is the mirror of (v, p + p*); (w, q + p*) reached forward, then h reversed.
-      if (const std::int32_t f = settled_state(periods.shifted(q, +1), w); f >= 0 && dw + dist[f] < best) {
-        best = dw + dist[f];
+      if (const std::int32_t f = settled_state(periods.shifted(q, +1), w); f >= 0 && dw + states.dist[f] < best) {
+        best = dw + states.dist[f];
         best_forward = f, best_backward = id, best_edge = s.opposite(h);
       }
       if (2 * dw >= best) continue;
-      const std::uint64_t key = key_of(q, w);
-      std::int32_t u = table.find(key);
+      std::int32_t u = states.find(q, w);
       if (u < 0) {
-        u = create(w, q, dw, id, h);
-      } else if (settled[u] || dw >= dist[u]) {
+        u = states.create(w, q, dw, id, h);
+      } else if (!states.relax(u, dw, id, h)) {
         continue;
-      } else {
-        dist[u] = dw;
-        parent[u] = id;
-        via[u] = h;
       }
       queue.emplace(dw, u);
     }
   }
   if (best_edge < 0) return std::nullopt;
-  CoverSearchResult result;
-  result.length = best;
-  result.states = vertex.size();
   // Tree path to the forward state, the meeting halfedge, then the backward state's tree path reversed.
-  for (std::int32_t t = best_forward; parent[t] >= 0; t = parent[t]) result.path.push_back(via[t]);
-  std::reverse(result.path.begin(), result.path.end());
+  CoverSearchResult result{states.tree_path(best_forward), best, states.vertex.size()};
   result.path.push_back(best_edge);
-  for (std::int32_t t = best_backward; parent[t] >= 0; t = parent[t]) result.path.push_back(s.opposite(via[t]));
+  const Path back = states.tree_path(best_backward);
+  for (auto it = back.rbegin(); it != back.rend(); ++it) result.path.push_back(s.opposite(*it));
   return result;
 }
 
