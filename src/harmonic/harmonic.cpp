@@ -18,13 +18,15 @@ void check_forms(const Surface& s, const Eigen::MatrixXd& forms, const char* wha
                      std::to_string(s.num_edges()) + " edges");
 }
 
-// (d0ᵀ y) for every column of y (|E| x k) -> |V| x k.
-Eigen::MatrixXd codifferential(const Surface& s, const Eigen::MatrixXd& y) {
+// d0ᵀ diag(w) y for every column of y (|E| x k) -> |V| x k, without an |E| x k temporary.
+Eigen::MatrixXd weighted_codifferential(const Surface& s, const Eigen::VectorXd& w, const Eigen::MatrixXd& y) {
   Eigen::MatrixXd div = Eigen::MatrixXd::Zero(s.num_vertices(), y.cols());
-  for (Index e = 0; e < s.num_edges(); ++e) {
-    div.row(s.E()(e, 1)) += y.row(e);
-    div.row(s.E()(e, 0)) -= y.row(e);
-  }
+  for (Index j = 0; j < y.cols(); ++j)
+    for (Index e = 0; e < s.num_edges(); ++e) {
+      const double flux = w[e] * y(e, j);
+      div(s.E()(e, 1), j) += flux;
+      div(s.E()(e, 0), j) -= flux;
+    }
   return div;
 }
 
@@ -53,32 +55,37 @@ HarmonicBasis harmonic_basis(const Surface& s, const HomologyBasis& basis) {
   // Harmonic representative α = ξ − d0 φ with L φ = d0ᵀ ⋆ ξ. L is singular (constants); the right-hand side
   // sums to zero, so pinning φ(0) = 0 (row and column 0 replaced by the identity) solves the full system exactly.
   const Eigen::VectorXd w = cotan_edge_weights(s);
-  Eigen::MatrixXd rhs = codifferential(s, w.asDiagonal() * alpha);
+  Eigen::MatrixXd rhs = weighted_codifferential(s, w, alpha);
   rhs.row(0).setZero();
   SparseMatrix L = cotan_laplacian(s);
   L.prune([](Index row, Index col, double) { return (row != 0 && col != 0) || (row == 0 && col == 0); });
   L.coeffRef(0, 0) = 1.0;
   const Eigen::MatrixXd phi = PositiveDefiniteSolver(L).solve(rhs);
-  for (Index e = 0; e < s.num_edges(); ++e) alpha.row(e) -= phi.row(s.E()(e, 1)) - phi.row(s.E()(e, 0));
+  rhs.resize(0, 0);
+  for (Index j = 0; j < k; ++j)
+    for (Index e = 0; e < s.num_edges(); ++e) alpha(e, j) -= phi(s.E()(e, 1), j) - phi(s.E()(e, 0), j);
 
-  // Residuals.
-  for (Index f = 0; f < s.num_faces(); ++f) {
-    Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(k);
-    for (int c = 0; c < 3; ++c) sum += s.sign(3 * f + c) * alpha.row(s.edge(3 * f + c));
-    result.closedness_residual = std::max(result.closedness_residual, sum.cwiseAbs().maxCoeff());
-  }
-  const Eigen::MatrixXd star_alpha = w.asDiagonal() * alpha;
-  const Eigen::MatrixXd divergence = codifferential(s, star_alpha);
-  Eigen::MatrixXd magnitude = Eigen::MatrixXd::Zero(s.num_vertices(), k);
-  for (Index e = 0; e < s.num_edges(); ++e) {
-    magnitude.row(s.E()(e, 0)) += star_alpha.row(e).cwiseAbs();
-    magnitude.row(s.E()(e, 1)) += star_alpha.row(e).cwiseAbs();
-  }
+  // Residuals, one column at a time (|V| scratch instead of |E| x 2g temporaries).
+  for (Index f = 0; f < s.num_faces(); ++f)
+    for (Index j = 0; j < k; ++j) {
+      double sum = 0;
+      for (int c = 0; c < 3; ++c) sum += s.sign(3 * f + c) * alpha(s.edge(3 * f + c), j);
+      result.closedness_residual = std::max(result.closedness_residual, std::abs(sum));
+    }
+  Eigen::VectorXd divergence(s.num_vertices()), magnitude(s.num_vertices());
   for (Index j = 0; j < k; ++j) {
-    const double scale = magnitude.col(j).maxCoeff();
+    divergence.setZero();
+    magnitude.setZero();
+    for (Index e = 0; e < s.num_edges(); ++e) {
+      const double flux = w[e] * alpha(e, j);
+      divergence[s.E()(e, 1)] += flux;
+      divergence[s.E()(e, 0)] -= flux;
+      magnitude[s.E()(e, 0)] += std::abs(flux);
+      magnitude[s.E()(e, 1)] += std::abs(flux);
+    }
+    const double scale = magnitude.maxCoeff();
     if (scale > 0)
-      result.coclosedness_residual =
-          std::max(result.coclosedness_residual, divergence.col(j).cwiseAbs().maxCoeff() / scale);
+      result.coclosedness_residual = std::max(result.coclosedness_residual, divergence.cwiseAbs().maxCoeff() / scale);
   }
   const Eigen::MatrixXd periods = loop_integrals(s, basis.loops, alpha);
   result.duality_residual = (periods - Eigen::MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff();

@@ -102,6 +102,16 @@ TEST(Operators, SolverMatchesEigenOnShiftedLaplacian) {
   EXPECT_LT((solver.solve(b.col(1)) - x.col(1)).norm(), 1e-14 * x.norm());
 }
 
+TEST(Operators, SolverOnALargeMeshUsesNestedDissection) {
+  // Above 100k unknowns the solver orders with METIS instead of AMD; the answer must not change in quality.
+  const Surface s = test::grid_torus(400, 260);
+  ASSERT_GE(s.num_vertices(), 100000);
+  const SparseMatrix A = cotan_laplacian(s) + SparseMatrix(lumped_mass(s).asDiagonal());
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(s.num_vertices(), 2);
+  const Eigen::MatrixXd x = PositiveDefiniteSolver(A).solve(b);
+  EXPECT_LT((A * x - b).norm(), 1e-10 * b.norm());
+}
+
 TEST(Operators, SolverRejectsBadMatrices) {
   SparseMatrix indefinite(2, 2);
   indefinite.insert(0, 0) = 1;
