@@ -4,9 +4,12 @@
 //
 // Method: the class of an edge path is read off by integer closed cochains, the Poincaré duals η_k of the basis
 // loops (∮_c η_k = ω(c, a_k), supported next to a_k). A shortest path in a prescribed class is a shortest path on
-// the homology cover, the graph with states (vertex, ∮ η ∈ Z^{2g}), searched by Dijkstra (A* with the plain
-// surface distance to the goal as a consistent lower bound). Only edges in the supports of the η_k change the
-// period vector. Lengths are Euclidean edge lengths.
+// the homology cover, the graph with states (vertex, ∮ η ∈ Z^{2g}); only edges in the supports of the η_k change
+// the period vector. Loops: one Dijkstra tree from (v, 0) serves as both halves of a bidirectional search to
+// (v, Ωᵀh), because the deck transformation by Ωᵀh maps one half onto the other; it stops at half the loop
+// length. Paths: A* whose consistent lower bound is the surface distance to the goal and, for each period still
+// wrong, the detour through that cochain's support. Lengths are Euclidean edge lengths; the cover is infinite,
+// so every search has a state budget.
 //
 // Conventions: a homology class is given by coordinates h in the basis, [c] = Σ_i h_i [a_i]. A homology map M
 // (2g x 2g, `homology_map` in result.json) sends coordinates on A's basis to coordinates on B's basis; the
@@ -49,12 +52,12 @@ struct PeriodCochains {
   /// t in [offset[e], offset[e+1]), value = η_index(e) on e oriented low -> high vertex index.
   std::vector<Index> offset, index;
   std::vector<int> value;
-  MatrixXi intersection_form;  ///< Ω of the basis
+  MatrixXi intersection_form;          ///< Ω of the basis
+  MatrixXi intersection_form_inverse;  ///< Ω⁻¹, exact
   /// (∮_c η_k)_k for a class with coordinates h: ω(c, a_k) = (Ωᵀ h)_k.
   Eigen::VectorXi periods_of_class(const Eigen::VectorXi& h) const;
   /// The coordinates h of a class from its periods: h = Ω⁻ᵀ p (exact).
   Eigen::VectorXi class_of_periods(const Eigen::VectorXi& p) const;
-  MatrixXi intersection_form_inverse;  ///< Ω⁻¹, exact
 };
 
 /// Builds the cochains from `poincare_dual` of every basis loop. O(|E| + Σ |a_i|).

@@ -7,6 +7,7 @@
 #include <queue>
 
 #include "homap/error.h"
+#include "homap/generate.h"
 #include "homap/io.h"
 #include "homap/paths.h"
 #include "test_meshes.h"
@@ -312,6 +313,38 @@ TEST(ShortestLoop, DoubleTorusBasisClasses) {
   // A sum of two handles' classes and a negative class.
   const Eigen::VectorXi h = vec({1, 0, -1, 1});
   EXPECT_EQ(homology_coordinates(s, basis, shortest_loop_in_class(s, basis, cochains, h)), h);
+}
+
+}  // namespace
+}  // namespace homap
+
+namespace homap {
+namespace {
+
+// Generated genus-3 surface: in every basis class the exact global loop is no longer than the default search's,
+// which is no longer than the basis loop, and both have the requested coordinates.
+TEST(ShortestLoop, GeneratedGenusThree) {
+  Surface s = test::grid_torus(4, 4);
+  try {
+    s = generate_surface({.genus = 3, .target_vertices = 2000, .family = SurfaceFamily::PerforatedPlate});
+  } catch (const std::exception& e) {
+    GTEST_SKIP() << "generate_surface unavailable: " << e.what();
+  }
+  ASSERT_EQ(s.genus(), 3);
+  const HomologyBasis basis = tree_cotree_basis(s);
+  const PeriodCochains cochains = period_cochains(s, basis);
+  LoopSearchOptions exact;
+  exact.max_starts = 0;
+  for (int i = 0; i < 6; ++i) {
+    SCOPED_TRACE(testing::Message() << "basis class " << i);
+    const Eigen::VectorXi h = Eigen::VectorXi::Unit(6, i);
+    const Loop best = shortest_loop_in_class(s, basis, cochains, h, -1, exact);
+    const Loop sampled = shortest_loop_in_class(s, basis, cochains, h);
+    EXPECT_EQ(homology_coordinates(s, basis, best), h);
+    EXPECT_EQ(homology_coordinates(s, basis, sampled), h);
+    EXPECT_LE(path_length(s, best), path_length(s, sampled) + 1e-9);
+    EXPECT_LE(path_length(s, sampled), path_length(s, basis.loops[i]) + 1e-9);
+  }
 }
 
 }  // namespace
