@@ -156,6 +156,13 @@ int run_infer(const InferArgs& o) {
           t(i, j) = std::abs(z(i, j)) > 0 ? std::arg(z(i, j)) / (2 * M_PI) : std::nan("");
       return t;
     };
+    if (const Correspondences* pairs = map->correspondences()) {
+      const size_t stride = std::max<size_t>(1, pairs->on_a.size() / 4000);  // keep the report light
+      for (size_t i = 0; i < pairs->on_a.size(); i += stride) {
+        report.samples_a.push_back(point_position(a, pairs->on_a[i]));
+        report.samples_b.push_back(point_position(b, pairs->on_b[i]));
+      }
+    }
     report.potentials_a = turns(r.potentials_a);
     report.potentials_b = turns(r.potentials_b);
     try {

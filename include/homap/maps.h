@@ -42,12 +42,16 @@ struct TransportStats {
   Index near_zero = 0;             ///< B vertices whose transported value had near-zero modulus
 };
 
+struct Correspondences;
+
 class InputMap {
  public:
   virtual ~InputMap() = default;
   /// Transports k complex fields on A (|V_A| x k) to unit-modulus fields on B (|V_B| x k). Vertices where the
   /// transported value has near-zero modulus are left at 0 and counted in stats.near_zero.
   virtual Eigen::MatrixXcd transport(const Eigen::MatrixXcd& fields_on_a, TransportStats& stats) const = 0;
+  /// The point correspondences behind a point map (kinds 1–4, 7), for display; null for operator maps.
+  virtual const Correspondences* correspondences() const { return nullptr; }
 };
 
 /// Point correspondences (pa, pb): B's fields are the least-squares minimizer of Σ |z(pb) − z(pa)|² +

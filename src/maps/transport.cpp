@@ -125,7 +125,7 @@ class CorrespondenceMap final : public InputMap {
  public:
   CorrespondenceMap(const Surface& a, const Surface& b, const Correspondences& pairs, std::string kind,
                     Index clamped, const TransportOptions& options)
-      : n_a_(a.num_vertices()), options_(options) {
+      : n_a_(a.num_vertices()), options_(options), pairs_(pairs) {
     stats_.kind = std::move(kind);
     stats_.samples = Index(pairs.on_a.size());
     stats_.clamped = clamped;
@@ -150,9 +150,12 @@ class CorrespondenceMap final : public InputMap {
     return z;
   }
 
+  const Correspondences* correspondences() const override { return &pairs_; }
+
  private:
   Index n_a_;
   TransportOptions options_;
+  Correspondences pairs_;
   TransportStats stats_;
   SparseMatrix P_a_, P_bt_;
   std::unique_ptr<PositiveDefiniteSolver> solver_;
