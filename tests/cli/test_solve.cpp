@@ -14,12 +14,12 @@ using nlohmann::json;
 
 namespace {
 
-struct Run {
+struct CliRun {
   int exit_code;
   std::string err;
 };
 
-Run homap(const std::string& args, const fs::path& dir) {
+CliRun homap(const std::string& args, const fs::path& dir) {
   const fs::path err = dir / "stderr.txt";
   const std::string command = std::string(HOMAP_CLI_PATH) + " " + args + " > " + (dir / "stdout.txt").string() +
                               " 2> " + err.string();
@@ -81,7 +81,7 @@ TEST_F(SolveCli, SolvesPlantedInstanceAndWritesAllKeys) {
   ASSERT_EQ(mul(mul(planted, J), transpose(planted)), J);
   const fs::path in = write(instance());
   const fs::path out = dir_ / "result.json";
-  const Run r = homap("solve " + in.string() + " -o " + out.string() + " --time-limit 10", dir_);
+  const CliRun r = homap("solve " + in.string() + " -o " + out.string() + " --time-limit 10", dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   json res = json::parse(std::ifstream(out));
   for (const char* key : {"cohomology_map", "homology_map", "objective", "lower_bound", "status", "nodes",
@@ -130,7 +130,7 @@ TEST_F(SolveCli, BadInputsExitTwoWithoutOutput) {
     c.edit(doc);
     const fs::path in = write(doc, c.name + ".json");
     const fs::path out = dir_ / (c.name + ".out.json");
-    const Run r = homap("solve " + in.string() + " -o " + out.string(), dir_);
+    const CliRun r = homap("solve " + in.string() + " -o " + out.string(), dir_);
     EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.name << ": " << r.err;
     EXPECT_NE(r.err.find(in.filename().string()), std::string::npos) << c.name << ": " << r.err;
