@@ -387,12 +387,13 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
 
 # ---- Matching ---------------------------------------------------------------------------------------------------
 
-def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True):
+def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True, runner_up_gap=4.0):
     """Exact symplectic matching (Sec. 5.6): the integer cohomology map M̄ minimizing
     Σ_j (m̄_j − c_j)ᵀ G (m̄_j − c_j) subject to M̄ Ω_A M̄ᵀ = Ω_B, proven optimal (or best-so-far at the time limit).
 
     G (n, n) symmetric positive definite, C (n, n) real target, omega_a and omega_b (n, n) integer,
-    antisymmetric and unimodular; n = 2g.
+    antisymmetric and unimodular; n = 2g. The runner-up (best feasible matrix other than the optimum) is searched
+    up to best + runner_up_gap · det(G)^{1/n}. Same problem and output as ``homap solve``.
 
     Returns a dict: "cohomology_map" and "homology_map" (M = M̄⁻ᵀ) (n, n) int64, "objective", "lower_bound",
     "status" ("optimal" | "time_limit"), "nodes", "runner_up" (None or {"cohomology_map", "objective"}),
@@ -402,8 +403,10 @@ def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True):
     n = G.shape[0]
     if G.shape != (n, n) or n == 0 or n % 2:
         raise ValueError(f"G: expected an (n, n) matrix with n = 2g > 0, got shape {G.shape}")
-    if not np.allclose(G, G.T, rtol=1e-12, atol=0):
-        raise ValueError("G: not symmetric")
+    asym = np.abs(G - G.T) > 1e-9 * np.abs(G).max()  # the C++ solver's tolerance
+    if asym.any():
+        i, j = np.argwhere(asym)[0]
+        raise ValueError(f"G: not symmetric at entry ({i}, {j})")
     C = _v.real_array(C, "C", (n, n))
     omega_a = _v.integer_matrix(omega_a, "omega_a", (n, n))
     omega_b = _v.integer_matrix(omega_b, "omega_b", (n, n))
@@ -411,7 +414,8 @@ def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True):
         if (om != -om.T).any():
             raise ValueError(f"{name}: not antisymmetric")
     time_limit = _v.real(time_limit, "time_limit", 0)
-    out = _homap.solve(G, C, omega_a, omega_b, time_limit, bool(runner_up))
+    runner_up_gap = _v.real(runner_up_gap, "runner_up_gap", 0)
+    out = _homap.solve(G, C, omega_a, omega_b, time_limit, bool(runner_up), runner_up_gap)
     for key in ("cohomology_map", "homology_map"):
         out[key] = np.asarray(out[key], dtype=np.int64)
     if out["runner_up"] is not None:

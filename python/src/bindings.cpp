@@ -282,11 +282,12 @@ PYBIND11_MODULE(_homap, m) {
   m.def(
       "solve",
       [](Eigen::MatrixXd gram, Eigen::MatrixXd target, MatrixXi omega_a, MatrixXi omega_b, double time_limit,
-         bool runner_up) {
+         bool runner_up, double runner_up_gap) {
         MatchingProblem problem{std::move(gram), std::move(target), std::move(omega_a), std::move(omega_b)};
         MatchingOptions options;
         options.time_limit = time_limit;
         options.runner_up = runner_up;
+        options.runner_up_gap = runner_up_gap;
         MatchingResult r;
         {
           py::gil_scoped_release release;
@@ -314,7 +315,7 @@ PYBIND11_MODULE(_homap, m) {
         return out;
       },
       py::arg("gram"), py::arg("target"), py::arg("omega_a"), py::arg("omega_b"), py::arg("time_limit") = 60.0,
-      py::arg("runner_up") = true);
+      py::arg("runner_up") = true, py::arg("runner_up_gap") = 4.0);
   m.def("matching_objective", [](Eigen::MatrixXd gram, Eigen::MatrixXd target, const MatrixXi& cohomology_map) {
     const MatchingProblem problem{std::move(gram), std::move(target), {}, {}};
     return matching_objective(problem, cohomology_map);

@@ -1,11 +1,13 @@
 """The stage functions on their own: bases, harmonic forms, operators, shortest loops, the exact solver; checked
 against invariants, numpy re-implementations, brute force and the CLI."""
 import itertools
+import json
 
 import numpy as np
 import pytest
 
 import homap
+from conftest import run_cli
 
 
 def cotan_operators(V, F):
@@ -178,3 +180,25 @@ def test_solve_reproduces_infer(example):
     assert out["cohomology_map"].tolist() == cli["cohomology_map"]
     assert out["homology_map"].tolist() == cli["homology_map"]
     assert out["objective"] == cli["objective"]
+
+
+def test_solve_matches_cli_solve(example, tmp_path):
+    cli = example["cli"]
+    instance = {"gram": cli["solver"]["gram"], "target": cli["unconstrained_cohomology_map"],
+                "omega_a": cli["intersection_form_a"], "omega_b": cli["intersection_form_b"]}
+    path = tmp_path / "instance.json"
+    path.write_text(json.dumps(instance))
+    p = run_cli("solve", path, "-o", tmp_path / "out.json", "--runner-up-gap", 3)
+    assert p.returncode == 0, p.stderr
+    ref = json.loads((tmp_path / "out.json").read_text())
+    out = homap.solve(*(np.array(instance[k]) for k in ("gram", "target", "omega_a", "omega_b")), runner_up_gap=3)
+    assert set(ref) <= set(out)
+    for key in ("cohomology_map", "homology_map"):
+        assert out[key].tolist() == ref[key]
+    for key in ("objective", "lower_bound", "status", "nodes"):
+        assert out[key] == ref[key], key
+    if ref["runner_up"] is None:
+        assert out["runner_up"] is None
+    else:
+        assert out["runner_up"]["cohomology_map"].tolist() == ref["runner_up"]["cohomology_map"]
+        assert out["runner_up"]["objective"] == ref["runner_up"]["objective"]

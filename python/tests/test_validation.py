@@ -331,7 +331,7 @@ J = np.array([[0, 1], [-1, 0]])
 @pytest.mark.parametrize("args,message", [
     ((np.eye(3), np.eye(3), J, J), r"G: expected an \(n, n\) matrix with n = 2g > 0"),
     ((np.ones((2, 3)), np.eye(2), J, J), r"G: expected an \(n, n\) matrix"),
-    ((np.array([[1, 0.5], [0, 1]]), np.eye(2), J, J), "G: not symmetric"),
+    ((np.array([[1, 0.5], [0, 1]]), np.eye(2), J, J), r"G: not symmetric at entry \(0, 1\)"),
     ((np.eye(2), np.eye(4), J, J), r"C: expected shape \(2, 2\)"),
     ((np.eye(2), np.array([[1, np.nan], [0, 1]]), J, J), "C: row 0 is not finite"),
     ((np.eye(2), np.eye(2), J * 0.5, J), "omega_a: row 0 has non-integer"),
