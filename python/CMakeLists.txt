@@ -4,7 +4,8 @@ if(NOT _py_src)
 endif()
 set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Interpreter with Debian's numpy")
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(_homap ${_py_src})
+# NO_EXTRAS: no LTO (it only slows the link and warns about serial LTRANS jobs).
+pybind11_add_module(_homap NO_EXTRAS ${_py_src})
 target_link_libraries(_homap PRIVATE homap)
 # Put the extension next to the pure-Python package so `PYTHONPATH=<build>/python` works.
 set(_py_out ${CMAKE_BINARY_DIR}/python/homap)

@@ -115,11 +115,12 @@ def homology_coordinates(V, F, loops, cycle):
     return np.array(_homap.homology_coordinates(s, basis, cycle.tolist()), dtype=np.int64)
 
 
-def shortest_loop_in_class(V, F, loops, h, through=None, max_starts=8):
+def shortest_loop_in_class(V, F, loops, h, through=None, max_starts=8, max_states=20_000_000):
     """A shortest closed edge loop in the homology class Σ_i h_i [loops_i] (homology-cover Dijkstra).
 
     ``h``: (2g,) integers. ``through``: a vertex the loop must pass through (then the result is exact); None
     searches from ``max_starts`` start vertices (0 = all candidates: the globally shortest loop, slower).
+    ``max_states`` bounds the covering-graph states per search (about 40 bytes each): beyond it RuntimeError.
     Returns the loop as a closed vertex sequence (int64 array; empty for h = 0).
     """
     s = _surface(V, F)
@@ -127,7 +128,8 @@ def shortest_loop_in_class(V, F, loops, h, through=None, max_starts=8):
     h = _v.integer_matrix(h, "h", (len(basis),))
     through = _root(through, s.num_vertices, "through")
     max_starts = _v.integer(max_starts, "max_starts", 0)
-    return np.array(_homap.shortest_loop_in_class(s, basis, h, through, max_starts), dtype=np.int64)
+    max_states = _v.integer(max_states, "max_states", 1)
+    return np.array(_homap.shortest_loop_in_class(s, basis, h, through, max_starts, max_states), dtype=np.int64)
 
 
 # ---- Operators --------------------------------------------------------------------------------------------------

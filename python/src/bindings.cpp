@@ -124,10 +124,12 @@ PYBIND11_MODULE(_homap, m) {
   });
   m.def(
       "shortest_loop_in_class",
-      [](const Surface& s, const VertexLoops& basis_loops, const Eigen::VectorXi& h, Index through, int max_starts) {
+      [](const Surface& s, const VertexLoops& basis_loops, const Eigen::VectorXi& h, Index through, int max_starts,
+         std::size_t max_states) {
         const HomologyBasis basis = basis_from_vertex_loops(s, basis_loops);
         LoopSearchOptions options;
         options.max_starts = max_starts;
+        options.max_states = max_states;
         const Loop loop = shortest_loop_in_class(s, basis, h, through, options);
         return loop_vertices(s, loop);
       },

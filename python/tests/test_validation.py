@@ -144,6 +144,15 @@ def test_shortest_loop_validation(torus):
         homap.shortest_loop_in_class(V, F, loops, [1, 0], through=len(V))
 
 
+def test_cpp_numerical_error_is_runtime_error(torus):
+    V, F = torus
+    loops, _ = homap.homology_basis(V, F)
+    with pytest.raises(RuntimeError, match="state"):  # NumericalError: the search budget is exhausted
+        homap.shortest_loop_in_class(V, F, loops, [3, 2], max_states=5)
+    with pytest.raises(ValueError, match="max_states: 0 is below"):
+        homap.shortest_loop_in_class(V, F, loops, [1, 0], max_states=0)
+
+
 def test_eigenbasis_validation(torus):
     V, F = torus
     with pytest.raises(ValueError, match="k: 0 is below"):
