@@ -44,6 +44,7 @@ struct MatchingResult {
   bool runner_up_proven = false;          ///< runner-up (or "none within the gap") proven, not just found
   double first_incumbent_objective = 0;   ///< objective of the heuristic start (dive + local search)
   double unit = 1;                        ///< s = det(G)^{1/n}, the natural cost unit
+  double proof_seconds = 0;               ///< when optimality was proven (status optimal), else = seconds
   double seconds = 0;
 };
 

@@ -146,6 +146,7 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
   result.runner_up_proven = out.runner_up_proven;
   result.first_incumbent_objective = out.first_incumbent_objective;
   result.unit = out.unit;
+  result.proof_seconds = out.proof_seconds;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

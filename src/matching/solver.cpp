@@ -124,6 +124,7 @@ class Solver {
     }
     out.nodes = nodes_;
     out.unit = s_;
+    out.proof_seconds = optimum_proven ? proven_at_ : elapsed();
     return out;
   }
 

@@ -17,6 +17,7 @@ struct SolverOutput {
   double first_incumbent_objective = 0;
   double unit = 1;
   long long nodes = 0;
+  double proof_seconds = 0;
 };
 
 SolverOutput solve_exact(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C, const MatrixXl& K, const MatrixXl& T,

@@ -48,7 +48,7 @@ Mat transpose(const Mat& A) {
 
 const Mat J = {{0, 0, 1, 0}, {0, 0, 0, 1}, {-1, 0, 0, 0}, {0, -1, 0, 0}};
 // A symplectic matrix (M J Mᵀ = J): product of transvections, checked in the test.
-const Mat planted = {{1, 1, 0, 0}, {0, 1, 0, 0}, {1, 1, 1, 0}, {1, 2, -1, 1}};
+const Mat planted = {{1, 1, 1, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 1, -1, 1}};
 
 json instance() {
   const double noise[4][4] = {{0.05, -0.1, 0.02, 0.0}, {0.1, 0.03, -0.04, 0.08}, {-0.06, 0.0, 0.09, -0.02},

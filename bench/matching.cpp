@@ -1,0 +1,98 @@
+// Symplectic matching solver benchmark: genus x noise table on planted instances (BENCHMARKS.md).
+//   bench_matching [--instances N] [--time-limit S] [--genera 1,2,3] [--no-runner-up]
+// Noise is Gaussian in the G-metric (e_jᵀ G e_j ~ σ² χ²_n), G has condition number 10–100 and det 1,
+// even instances use Ω = J, odd ones Ω = Uᵀ J U (random unimodular U, different on both sides);
+// "degen" = σ 0.1 with a quarter of the columns of C set to zero (undersampled handles).
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "homap/matching.h"
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+double maximum(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
+
+std::string ms(double seconds) {
+  char buf[32];
+  if (seconds < 1) std::snprintf(buf, sizeof buf, "%.1f ms", seconds * 1e3);
+  else std::snprintf(buf, sizeof buf, "%.2f s", seconds);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int instances = 5;
+  double time_limit = 2.0;
+  bool runner_up = true;
+  std::vector<int> genera = {1, 2, 3, 4, 6, 8, 12, 16};
+  for (int a = 1; a < argc; ++a) {
+    if (!std::strcmp(argv[a], "--instances") && a + 1 < argc) instances = std::atoi(argv[++a]);
+    else if (!std::strcmp(argv[a], "--time-limit") && a + 1 < argc) time_limit = std::atof(argv[++a]);
+    else if (!std::strcmp(argv[a], "--no-runner-up")) runner_up = false;
+    else if (!std::strcmp(argv[a], "--genera") && a + 1 < argc) {
+      genera.clear();
+      std::stringstream list(argv[++a]);
+      for (std::string g; std::getline(list, g, ',');) genera.push_back(std::stoi(g));
+    } else {
+      std::fprintf(stderr, "usage: bench_matching [--instances N] [--time-limit S] [--genera 1,2] [--no-runner-up]\n");
+      return 2;
+    }
+  }
+  const std::vector<double> sigmas = {0.05, 0.1, 0.2, 0.3, 0.4, 0.6, 1.0, -1.0};  // -1: degenerate
+  std::printf("instances per cell: %d, time limit %.1f s, runner-up %s\n\n", instances, time_limit,
+              runner_up ? "on (gap 4s, extra budget 2 s)" : "off");
+  std::printf("| g | sigma | proven | t_proof med | t_proof max | t_total med | t_total max | nodes med | nodes max "
+              "| <= planted | cert. gap med (unproven) | runner-up found |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int g : genera)
+    for (double sigma : sigmas) {
+      std::vector<double> t_proof, t_total, nodes, gaps;
+      int proven = 0, le_planted = 0, ru = 0;
+      for (int k = 0; k < instances; ++k) {
+        const unsigned long long seed = 7919ull * g + 104729ull * k + static_cast<unsigned long long>(1000 * (sigma + 2));
+        std::mt19937_64 rng(seed);
+        const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
+        auto inst = homap::planted_matching_instance(g, sigma < 0 ? 0.1 : sigma, condition, k % 2 == 0, seed);
+        if (sigma < 0) {
+          const int n = 2 * g, zeros = std::max(1, n / 4);
+          for (int z = 0; z < zeros; ++z) inst.problem.target.col((z * 7 + k) % n).setZero();
+        }
+        homap::MatchingOptions options;
+        options.time_limit = time_limit;
+        options.runner_up = runner_up;
+        const homap::MatchingResult r = homap::solve_symplectic_matching(inst.problem, options);
+        const bool opt = r.status == homap::MatchingStatus::Optimal;
+        proven += opt;
+        t_proof.push_back(r.proof_seconds);
+        t_total.push_back(r.seconds);
+        nodes.push_back(static_cast<double>(r.nodes));
+        if (!opt) gaps.push_back((r.objective - r.lower_bound) / std::max(r.objective, 1e-12));
+        le_planted += r.objective <= homap::matching_objective(inst.problem, inst.planted) + 1e-9;
+        ru += r.runner_up.has_value();
+      }
+      char sig[16];
+      if (sigma < 0) std::snprintf(sig, sizeof sig, "degen");
+      else std::snprintf(sig, sizeof sig, "%.2f", sigma);
+      char gap[32] = "-";
+      if (!gaps.empty()) std::snprintf(gap, sizeof gap, "%.0f%%", 100 * median(gaps));
+      std::printf("| %d | %s | %d/%d | %s | %s | %s | %s | %.0f | %.0f | %d/%d | %s | %d/%d |\n", g, sig, proven,
+                  instances, ms(median(t_proof)).c_str(), ms(maximum(t_proof)).c_str(), ms(median(t_total)).c_str(),
+                  ms(maximum(t_total)).c_str(), median(nodes), maximum(nodes), le_planted, instances, gap, ru,
+                  instances);
+      std::fflush(stdout);
+    }
+  return 0;
+}
