@@ -22,8 +22,10 @@ SparseMatrix cotan_laplacian(const Surface& s);
 /// Lumped (barycentric) vertex areas.
 Eigen::VectorXd lumped_mass(const Surface& s);
 
-/// Sparse symmetric positive-definite solver (CHOLMOD supernodal LLᵀ). Factor once, solve many right-hand
-/// sides. Throws NumericalError if the matrix is not positive definite.
+/// Sparse symmetric positive-definite solver (CHOLMOD supernodal LLᵀ; reads the lower triangle only). Factor once,
+/// solve many right-hand sides. Fill-reducing ordering: AMD below 100k unknowns, METIS nested dissection above.
+/// Throws NumericalError if the matrix is not square, has non-finite entries, is not positive definite, or CHOLMOD
+/// runs out of memory.
 class PositiveDefiniteSolver {
  public:
   explicit PositiveDefiniteSolver(const SparseMatrix& A);
