@@ -19,7 +19,9 @@ struct MatchingProblem {
 };
 
 struct MatchingOptions {
-  double time_limit = 60.0;      ///< seconds; on expiry the best-so-far matrix and a certified bound return
+  /// Seconds; on expiry the best-so-far matrix and a certified bound return (status time_limit). Honoured
+  /// by every phase: a feasible matrix from symplectic bases of Ω_A, Ω_B is always available, so even 0 works.
+  double time_limit = 60.0;
   bool runner_up = true;         ///< also find the best feasible matrix different from the optimum
   double runner_up_gap = 4.0;    ///< search the runner-up only up to best + gap·s, s = det(G)^{1/n}
   /// Extra seconds (within time_limit) spent on proving the runner-up once the optimum is proven; the
@@ -42,7 +44,9 @@ struct MatchingResult {
   std::optional<MatrixXi> runner_up;      ///< best feasible M̄ ≠ optimum, if found within the gap
   double runner_up_objective = 0;         ///< its objective, or the certified bound best + gap·s if none
   bool runner_up_proven = false;          ///< runner-up (or "none within the gap") proven, not just found
-  double first_incumbent_objective = 0;   ///< objective of the heuristic start (dive + local search)
+  /// Objective of the heuristic start (dive + local search; if the dive ran out of time, also the symplectic
+  /// basis fallback polished by local search).
+  double first_incumbent_objective = 0;
   double unit = 1;                        ///< s = det(G)^{1/n}, the natural cost unit
   double proof_seconds = 0;               ///< when optimality was proven (status optimal), else = seconds
   double seconds = 0;

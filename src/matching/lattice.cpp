@@ -119,7 +119,8 @@ void lll_reduce(MatrixXl& B, const Eigen::MatrixXd& G, double delta) {
 }
 
 bool enumerate_ball(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, double radius, long long max_visits,
-                    const std::function<void(const std::vector<i64>&)>& emit, long long* visits_out) {
+                    const std::function<void(const std::vector<i64>&)>& emit, long long* visits_out,
+                    const std::function<bool()>& stop) {
   const int d = static_cast<int>(R.rows());
   long long visits = 0;
   auto finish = [&](bool ok) {
@@ -153,6 +154,7 @@ bool enumerate_ball(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, doub
       continue;
     }
     if (++visits > max_visits) return finish(false);
+    if (stop && visits % 1024 == 0 && stop()) return finish(false);
     const double t = R(i, i) * (static_cast<double>(y[i]) - center[i]);
     partial[i] = partial[i + 1] + t * t;
     if (i == 0) {
@@ -167,6 +169,57 @@ bool enumerate_ball(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, doub
     }
   }
   return finish(true);
+}
+
+MatrixXl symplectic_basis(const MatrixXl& omega) {
+  const int n = static_cast<int>(omega.rows());
+  if (omega.cols() != n || n % 2 != 0) throw NumericalError("matching: symplectic basis of a non-square form");
+  // Invariant A = U Ω Uᵀ; every operation acts on a basis vector (a row of U) and congruently on A.
+  MatrixXl A = omega, U = MatrixXl::Identity(n, n);
+  auto add = [&](int j, int i, i64 q) {  // b_j += q b_i
+    if (q == 0) return;
+    for (int c = 0; c < n; ++c) A(j, c) = narrow(static_cast<i128>(A(j, c)) + static_cast<i128>(q) * A(i, c));
+    for (int r = 0; r < n; ++r) A(r, j) = narrow(static_cast<i128>(A(r, j)) + static_cast<i128>(q) * A(r, i));
+    for (int c = 0; c < n; ++c) U(j, c) = narrow(static_cast<i128>(U(j, c)) + static_cast<i128>(q) * U(i, c));
+  };
+  auto swap = [&](int i, int j) {
+    if (i == j) return;
+    A.row(i).swap(A.row(j));
+    A.col(i).swap(A.col(j));
+    U.row(i).swap(U.row(j));
+  };
+  for (int k = 0; k < n; k += 2) {
+    // Euclid on row k (columns > k) by congruence: leaves gcd = ±1 at (k, k+1) and zeros beyond.
+    for (;;) {
+      int p = -1;
+      for (int j = k + 1; j < n; ++j)
+        if (A(k, j) != 0 && (p < 0 || std::llabs(A(k, j)) < std::llabs(A(k, p)))) p = j;
+      if (p < 0) throw NumericalError("matching: form is degenerate (not unimodular)");
+      swap(k + 1, p);
+      bool single = true;
+      for (int j = k + 2; j < n; ++j) {
+        add(j, k + 1, -(A(k, j) / A(k, k + 1)));
+        if (A(k, j) != 0) single = false;
+      }
+      if (single) break;
+    }
+    if (std::llabs(A(k, k + 1)) != 1) throw NumericalError("matching: form is not unimodular");
+    if (A(k, k + 1) < 0) {  // negate b_{k+1}
+      A.row(k + 1) *= -1;
+      A.col(k + 1) *= -1;
+      U.row(k + 1) *= -1;
+    }
+    // Split the hyperbolic pair off: b_j ⟂ b_k already, make b_j ⟂ b_{k+1} by adding a multiple of b_k.
+    for (int j = k + 2; j < n; ++j) add(j, k, -A(j, k + 1));
+  }
+  // Pairs (b_0, b_1), (b_2, b_3), ... reordered to e_1..e_g, f_1..f_g.
+  const int g = n / 2;
+  MatrixXl out(n, n);
+  for (int i = 0; i < g; ++i) {
+    out.row(i) = U.row(2 * i);
+    out.row(g + i) = U.row(2 * i + 1);
+  }
+  return out;
 }
 
 }  // namespace homap::matching_detail

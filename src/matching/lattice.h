@@ -31,8 +31,15 @@ std::optional<MatrixXl> unimodular_inverse(const MatrixXl& A);
 void lll_reduce(MatrixXl& B, const Eigen::MatrixXd& G, double delta = 0.99);
 
 /// Calls emit(y) for every integer y with (y − y*)ᵀ RᵀR (y − y*) <= radius (R upper triangular, positive
-/// diagonal). Stops and returns false once more than max_visits search nodes were visited.
+/// diagonal). Stops and returns false once more than max_visits search nodes were visited, or once `stop`
+/// (polled every 1024 visits) returns true.
 bool enumerate_ball(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, double radius, long long max_visits,
-                    const std::function<void(const std::vector<i64>&)>& emit, long long* visits = nullptr);
+                    const std::function<void(const std::vector<i64>&)>& emit, long long* visits = nullptr,
+                    const std::function<bool()>& stop = {});
+
+/// A symplectic basis of an integer antisymmetric unimodular form: unimodular U with U Ω Uᵀ = J
+/// (J = [[0, I], [−I, 0]]), by exact congruence reduction (symplectic Gram–Schmidt with Euclid).
+/// Throws NumericalError if Ω is not antisymmetric unimodular or an entry would exceed kEntryLimit.
+MatrixXl symplectic_basis(const MatrixXl& omega);
 
 }  // namespace homap::matching_detail

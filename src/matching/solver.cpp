@@ -25,6 +25,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr long long kBaseCap = 4096;  // enumeration visits before a list extension is split
 constexpr int kDiveWidth = 32;        // children tried per level by the heuristic dive
 constexpr size_t kScreenScan = 48;    // list entries scanned per column when screening a child
+constexpr double kGrace = 0.02;       // seconds past the limit the fallback's local search may use
 
 struct Candidates {
   VectorXl z0;              // a point of the coset z0 + L_F
@@ -83,11 +84,24 @@ class Solver {
     root.KB = K_;
 
     SolverOutput out;
+    // Always-available feasible start from symplectic bases of both forms (exact, before any search).
+    std::optional<MatrixXl> fallback = symplectic_fallback();
     // Heuristic start: a lookahead dive with no threshold, then transvection local search.
     dive_ = true;
     search(root);
     dive_ = false;
-    if (!best_) throw NumericalError("matching: no feasible matrix found within the time limit");
+    if (fallback && (!best_ || timed_out_)) {  // the dive ran out of time: polish the fallback briefly
+      local_search(*fallback, 100000, opt_.time_limit + kGrace);
+      if (satisfies(*fallback)) insert(*fallback, objective(*fallback));
+    }
+    if (!best_) {  // no fallback (form entries too large for exact reduction): let the dive finish
+      timed_out_ = false;
+      dive_ = ignore_limit_ = true;
+      search(root);
+      dive_ = ignore_limit_ = false;
+      timed_out_ = elapsed() > opt_.time_limit;
+    }
+    if (!best_) throw NumericalError("matching: no feasible matrix found (symplectic basis out of range)");
     out.first_incumbent_objective = best_->objective;
 
     // Iterative slack deepening from the root column bound.
@@ -142,7 +156,7 @@ class Solver {
   std::chrono::steady_clock::time_point start_;
   double last_progress_ = 0;
   long long ticks_ = 0, nodes_ = 0;
-  bool timed_out_ = false, dive_ = false, found_ = false, optimum_proven_ = false;
+  bool timed_out_ = false, dive_ = false, ignore_limit_ = false, found_ = false, optimum_proven_ = false;
   double proven_at_ = 0;
   double level_ = kInf, lower_ = 0;
   std::optional<Solution> best_, second_;
@@ -159,13 +173,13 @@ class Solver {
     opt_.progress(t, best_ ? best_->objective : kInf, lower_, nodes_);
   }
 
-  /// Checks the clock now and then; true once the time limit has passed (the dive ignores it until it has
-  /// found a first matrix, unless it takes 10x the limit: then it gives up).
+  /// Checks the clock (a few tens of ns, cheap next to any caller); true once the time limit has passed.
+  /// The dive obeys it too: the symplectic fallback guarantees an incumbent.
   bool tick() {
     if (timed_out_) return true;
-    if (++ticks_ % 64 != 0) return false;
+    ++ticks_;
     const double t = elapsed();
-    if (t > opt_.time_limit && (best_ || t > 10 * opt_.time_limit + 1)) timed_out_ = true;
+    if (t > opt_.time_limit && !ignore_limit_) timed_out_ = true;
     if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
     report_progress(false);
     return timed_out_;
@@ -280,10 +294,27 @@ class Solver {
         M(row, c) = narrow(static_cast<i128>(M(row, c)) + static_cast<i128>(k) * r(c) * a(row));
   }
 
-  /// Greedy descent by transvections, each with its optimal integer k.
-  bool local_search(MatrixXl& M) const {
+  /// M = V_Kᵀ V_T^{-T} with V_K K V_Kᵀ = J = V_T T V_Tᵀ, so Mᵀ K M = V_T⁻¹ J V_T^{-T} = T exactly; with
+  /// V_T⁻¹ = −T V_Tᵀ J (no elimination, whose intermediates can overflow) M = −V_Kᵀ J V_T T. Nullopt if
+  /// the bases outgrow the exact entry range (only for forms with large entries; the dive remains).
+  std::optional<MatrixXl> symplectic_fallback() const {
+    try {
+      const MatrixXl VK = symplectic_basis(K_), VT = symplectic_basis(T_);
+      const MatrixXl J = canonical_symplectic_form(n_ / 2).cast<i64>();
+      MatrixXl M = multiply(multiply(multiply(VK.transpose(), J), VT), T_);
+      M = -M;
+      if (satisfies(M)) return M;
+    } catch (const NumericalError&) {
+    }
+    return std::nullopt;
+  }
+
+  /// Greedy descent by transvections, each with its optimal integer k; stops after max_rounds moves or
+  /// once `deadline` seconds have elapsed (infinite: only the round count limits it).
+  bool local_search(MatrixXl& M, int max_rounds = 200, double deadline = kInf) const {
     bool any = false;
-    for (int round = 0; round < 200; ++round) {
+    if (std::isinf(deadline)) deadline = opt_.time_limit + kGrace;
+    for (int round = 0; round < max_rounds && elapsed() <= deadline; ++round) {
       bool improved = false;
       VectorXl a_best, r_best;
       i64 k_best = 0;
@@ -378,7 +409,7 @@ class Solver {
           const double f = column_cost(j, z.data());
           if (f >= c.frontier && f < radius && admissible(node.KB, z.data())) fresh.emplace_back(f, z);
         },
-        &visits);
+        &visits, [this] { return tick(); });
     if (!complete) return false;
     std::sort(fresh.begin(), fresh.end());  // by cost, then lexicographically: deterministic
     for (auto& [f, p] : fresh) {

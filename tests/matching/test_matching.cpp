@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -283,6 +284,65 @@ TEST(Matching, TimeLimitZeroStillReturnsAVerifiedMatrix) {
   options.time_limit = 0;
   const MatchingResult r = solve_symplectic_matching(inst.problem, options);
   expect_valid(inst.problem, r);
+}
+
+TEST(MatchingLattice, SymplecticBasisReducesToCanonicalForm) {
+  // U Ω Uᵀ = J exactly, with U unimodular, for J itself and for random congruent forms Vᵀ J V.
+  std::mt19937_64 rng(41);
+  std::uniform_int_distribution<int> coef(-2, 2), pick(0, 1 << 20);
+  for (int g = 1; g <= 8; ++g) {
+    const int n = 2 * g;
+    const MatrixXl J = canonical_symplectic_form(g).cast<i64>();
+    for (int trial = 0; trial < 5; ++trial) {
+      MatrixXl V = MatrixXl::Identity(n, n);  // random unimodular: a product of elementary operations
+      for (int step = 0; trial > 0 && step < 3 * n; ++step) {
+        const int i = pick(rng) % n, j = pick(rng) % n;
+        if (i != j) V.row(i) += coef(rng) * V.row(j);
+      }
+      const MatrixXl omega = matching_detail::multiply(matching_detail::multiply(V.transpose(), J), V);
+      const MatrixXl U = matching_detail::symplectic_basis(omega);
+      EXPECT_EQ(matching_detail::multiply(matching_detail::multiply(U, omega), MatrixXl(U.transpose())), J)
+          << "g=" << g << " trial=" << trial;
+    }
+  }
+  MatrixXl singular = MatrixXl::Zero(2, 2);
+  EXPECT_THROW(matching_detail::symplectic_basis(singular), NumericalError);
+  MatrixXl twice = 2 * canonical_symplectic_form(1).cast<i64>();
+  EXPECT_THROW(matching_detail::symplectic_basis(twice), NumericalError);
+}
+
+// Short and zero time limits on hard instances: a verified feasible matrix, a certified bound, no throw.
+// The elapsed bound only checks that the call returns at all (timing belongs in bench_matching).
+void expect_prompt_valid_answer(const MatchingProblem& p, double time_limit, bool runner_up) {
+  MatchingOptions options;
+  options.time_limit = time_limit;
+  options.runner_up = runner_up;
+  const auto start = std::chrono::steady_clock::now();
+  MatchingResult r;
+  ASSERT_NO_THROW(r = solve_symplectic_matching(p, options)) << "time limit " << time_limit;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(elapsed, 5.0) << "time limit " << time_limit;
+  expect_valid(p, r);
+  EXPECT_TRUE(std::isfinite(r.objective));
+  EXPECT_GE(r.lower_bound, 0.0);
+  EXPECT_LE(r.lower_bound, r.objective + 1e-9);
+  EXPECT_LE(r.objective, r.first_incumbent_objective + 1e-9);
+  if (time_limit == 0) {
+    EXPECT_EQ(r.status, MatchingStatus::TimeLimit);
+  }
+}
+
+TEST(Matching, ShortTimeLimitsOnHardInstancesReturnVerifiedMatrices) {
+  for (bool canonical : {true, false}) {
+    const auto hard = planted_matching_instance(8, 1.0, 100, canonical, 2024);
+    auto degenerate = planted_matching_instance(6, 0.1, 30, canonical, 2025);
+    degenerate.problem.target.setZero();
+    for (double limit : {0.05, 0.0})
+      for (bool runner_up : {true, false}) {
+        expect_prompt_valid_answer(hard.problem, limit, runner_up);
+        expect_prompt_valid_answer(degenerate.problem, limit, runner_up);
+      }
+  }
 }
 
 TEST(Matching, ProgressCallbackAndDeterminism) {
