@@ -1,6 +1,9 @@
 #include "homap/operators.h"
 
+#include <dlfcn.h>
+
 #include <Eigen/CholmodSupport>
+#include <cstdlib>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -98,12 +101,29 @@ Eigen::VectorXd lumped_mass(const Surface& s) {
   return m;
 }
 
+namespace {
+// Multithreaded OpenBLAS inside CHOLMOD's supernodal kernels is slower than one thread on the small dense
+// blocks of surface Laplacians, and far slower when the cores are busy (komainu_b_31k harmonic basis, load 7 on
+// 2 cores: 3.6 s vs 0.9 s). OpenBLAS reads OPENBLAS_NUM_THREADS before main, so set it through its API; looked up
+// at run time so that any BLAS works. The user's explicit OPENBLAS_NUM_THREADS wins.
+void use_single_threaded_blas() {
+  static const bool done = [] {
+    if (std::getenv("OPENBLAS_NUM_THREADS") != nullptr) return true;
+    using SetThreads = void (*)(int);
+    if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    return true;
+  }();
+  (void)done;
+}
+}  // namespace
+
 struct PositiveDefiniteSolver::Impl {
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt;
   Index n = 0;
 };
 
 PositiveDefiniteSolver::PositiveDefiniteSolver(const SparseMatrix& A) : impl_(std::make_unique<Impl>()) {
+  use_single_threaded_blas();
   if (A.rows() != A.cols())
     throw NumericalError("PositiveDefiniteSolver: matrix is " + std::to_string(A.rows()) + " x " +
                          std::to_string(A.cols()) + ", not square");
