@@ -91,7 +91,7 @@ class Solver {
     search(root);
     dive_ = false;
     if (fallback && (!best_ || timed_out_)) {  // the dive ran out of time: polish the fallback briefly
-      local_search(*fallback, 100000, opt_.time_limit + kGrace);
+      local_search(*fallback, 100000, std::max(opt_.time_limit, elapsed()) + kGrace);
       if (satisfies(*fallback)) insert(*fallback, objective(*fallback));
     }
     if (!best_) {  // no fallback (form entries too large for exact reduction): let the dive finish
