@@ -395,8 +395,10 @@ class Solver {
     const Eigen::VectorXd r = C_.col(j) - c.z0.cast<double>() - node.B.cast<double>() * y;
     const double residual = std::max(0.0, r.dot(G_ * r));
     const double ball = radius - residual + 1e-9 * (std::abs(radius) + s_);
-    std::vector<std::pair<double, std::vector<i64>>> fresh;
-    std::vector<i64> z(n_);
+    // Flat storage: ball enumerations can emit millions of points, and per-point vectors cost more to
+    // allocate and free than the enumeration itself (and happen after the last deadline check).
+    std::vector<double> fresh_cost;
+    std::vector<i64> fresh_points, z(n_);
     long long visits = 0;
     const bool complete = enumerate_ball(
         node.R, y, ball, cap,
@@ -407,14 +409,26 @@ class Solver {
             z[l] = narrow(v);
           }
           const double f = column_cost(j, z.data());
-          if (f >= c.frontier && f < radius && admissible(node.KB, z.data())) fresh.emplace_back(f, z);
+          if (f >= c.frontier && f < radius && admissible(node.KB, z.data())) {
+            fresh_cost.push_back(f);
+            fresh_points.insert(fresh_points.end(), z.begin(), z.end());
+          }
         },
         &visits, [this] { return tick(); });
-    if (!complete) return false;
-    std::sort(fresh.begin(), fresh.end());  // by cost, then lexicographically: deterministic
-    for (auto& [f, p] : fresh) {
-      c.cost.push_back(f);
-      c.points.insert(c.points.end(), p.begin(), p.end());
+    if (!complete || tick()) return false;  // sorting a huge list past the deadline would overrun it
+    std::vector<size_t> order(fresh_cost.size());
+    std::iota(order.begin(), order.end(), size_t{0});
+    std::sort(order.begin(), order.end(), [&](size_t x, size_t y) {  // by cost, then lexicographically
+      if (fresh_cost[x] != fresh_cost[y]) return fresh_cost[x] < fresh_cost[y];
+      const i64* px = fresh_points.data() + x * n_;
+      const i64* py = fresh_points.data() + y * n_;
+      return std::lexicographical_compare(px, px + n_, py, py + n_);
+    });
+    c.cost.reserve(c.cost.size() + order.size());
+    c.points.reserve(c.points.size() + order.size() * n_);
+    for (const size_t e : order) {
+      c.cost.push_back(fresh_cost[e]);
+      c.points.insert(c.points.end(), fresh_points.begin() + e * n_, fresh_points.begin() + (e + 1) * n_);
     }
     c.frontier = radius;
     c.visits = visits;
