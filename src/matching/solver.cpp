@@ -395,10 +395,14 @@ class Solver {
     const Eigen::VectorXd r = C_.col(j) - c.z0.cast<double>() - node.B.cast<double>() * y;
     const double residual = std::max(0.0, r.dot(G_ * r));
     const double ball = radius - residual + 1e-9 * (std::abs(radius) + s_);
-    // Flat storage: ball enumerations can emit millions of points, and per-point vectors cost more to
-    // allocate and free than the enumeration itself (and happen after the last deadline check).
-    std::vector<double> fresh_cost;
-    std::vector<i64> fresh_points, z(n_);
+    // Chunked flat storage: ball enumerations can emit millions of points; per-point vectors cost more to
+    // allocate and free than the enumeration, and regrowing one huge vector copies hundreds of MB between
+    // two deadline checks.
+    constexpr size_t kChunk = 4096;  // points per chunk
+    std::vector<std::pair<double, size_t>> fresh;  // (cost, index): a cache-friendly sort key
+    std::vector<std::vector<i64>> chunks;
+    auto fresh_point = [&](size_t e) { return chunks[e / kChunk].data() + (e % kChunk) * n_; };
+    std::vector<i64> z(n_);
     long long visits = 0;
     const bool complete = enumerate_ball(
         node.R, y, ball, cap,
@@ -410,25 +414,24 @@ class Solver {
           }
           const double f = column_cost(j, z.data());
           if (f >= c.frontier && f < radius && admissible(node.KB, z.data())) {
-            fresh_cost.push_back(f);
-            fresh_points.insert(fresh_points.end(), z.begin(), z.end());
+            if (fresh.size() % kChunk == 0) chunks.emplace_back().reserve(kChunk * n_);
+            chunks.back().insert(chunks.back().end(), z.begin(), z.end());
+            fresh.emplace_back(f, fresh.size());
           }
         },
         &visits, [this] { return tick(); });
     if (!complete || tick()) return false;  // sorting a huge list past the deadline would overrun it
-    std::vector<size_t> order(fresh_cost.size());
-    std::iota(order.begin(), order.end(), size_t{0});
-    std::sort(order.begin(), order.end(), [&](size_t x, size_t y) {  // by cost, then lexicographically
-      if (fresh_cost[x] != fresh_cost[y]) return fresh_cost[x] < fresh_cost[y];
-      const i64* px = fresh_points.data() + x * n_;
-      const i64* py = fresh_points.data() + y * n_;
+    std::sort(fresh.begin(), fresh.end(), [&](const auto& x, const auto& y) {  // by cost, then lexicographically
+      if (x.first != y.first) return x.first < y.first;
+      const i64 *px = fresh_point(x.second), *py = fresh_point(y.second);
       return std::lexicographical_compare(px, px + n_, py, py + n_);
     });
-    c.cost.reserve(c.cost.size() + order.size());
-    c.points.reserve(c.points.size() + order.size() * n_);
-    for (const size_t e : order) {
-      c.cost.push_back(fresh_cost[e]);
-      c.points.insert(c.points.end(), fresh_points.begin() + e * n_, fresh_points.begin() + (e + 1) * n_);
+    c.cost.reserve(c.cost.size() + fresh.size());
+    c.points.reserve(c.points.size() + fresh.size() * n_);
+    for (const auto& [f, e] : fresh) {
+      c.cost.push_back(f);
+      const i64* pe = fresh_point(e);
+      c.points.insert(c.points.end(), pe, pe + n_);
     }
     c.frontier = radius;
     c.visits = visits;
