@@ -158,6 +158,8 @@ class Solver {
   long long ticks_ = 0, nodes_ = 0;
   bool timed_out_ = false, dive_ = false, ignore_limit_ = false, found_ = false, optimum_proven_ = false;
   double proven_at_ = 0;
+  double enum_seconds_ = 0;      // time spent in completed enumerations (with sorting)
+  long long enum_visits_ = 0;    // their visits
   double level_ = kInf, lower_ = 0;
   std::optional<Solution> best_, second_;
 
@@ -183,6 +185,17 @@ class Solver {
     if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
     report_progress(false);
     return timed_out_;
+  }
+
+  /// Enumeration visits (with their sorting) that fit in the remaining time at the rate seen so far, so an
+  /// enumeration finished just before the deadline is not followed by a long sort past it.
+  long long affordable_visits() const {
+    if (enum_visits_ < kBaseCap || !(enum_seconds_ > 0)) return LLONG_MAX;
+    double deadline = opt_.time_limit;
+    if (optimum_proven_) deadline = std::min(deadline, proven_at_ + opt_.runner_up_time_limit);
+    const double remaining = std::max(0.0, deadline - elapsed());
+    const double affordable = static_cast<double>(enum_visits_) / enum_seconds_ * remaining;
+    return affordable > 1e15 ? LLONG_MAX : std::max(kBaseCap, static_cast<long long>(affordable));
   }
 
   double threshold() const {
@@ -404,6 +417,7 @@ class Solver {
     auto fresh_point = [&](size_t e) { return chunks[e / kChunk].data() + (e % kChunk) * n_; };
     std::vector<i64> z(n_);
     long long visits = 0;
+    const double started = elapsed();
     const bool complete = enumerate_ball(
         node.R, y, ball, cap,
         [&](const std::vector<i64>& coef) {
@@ -433,6 +447,8 @@ class Solver {
       const i64* pe = fresh_point(e);
       c.points.insert(c.points.end(), pe, pe + n_);
     }
+    enum_seconds_ += elapsed() - started;
+    enum_visits_ += visits;
     c.frontier = radius;
     c.visits = visits;
     return true;
@@ -451,7 +467,7 @@ class Solver {
       }
       const bool grow = want != SIZE_MAX || !std::isfinite(radius);
       double target = grow ? std::min(radius, std::max(2 * c.frontier, c.frontier + s_ / 2)) : radius;
-      long long cap = std::min(max_cap, std::max(kBaseCap, 4 * c.visits));
+      long long cap = std::min({max_cap, std::max(kBaseCap, 4 * c.visits), affordable_visits()});
       while (!extend(node, i, target, cap)) {
         if (++splits > max_splits) return;
         const double step = (target - c.frontier) / 4;
