@@ -165,6 +165,8 @@ struct PairCase {
   std::string a, b, kind, map1, map2;
 };
 
+void PrintTo(const PairCase& c, std::ostream* os) { *os << c.a << " -> " << c.b << " (" << c.kind << ")"; }
+
 class EveryReferencePair : public ::testing::TestWithParam<PairCase> {};
 
 TEST_P(EveryReferencePair, RunsAndIsProvenOptimal) {
