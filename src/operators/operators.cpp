@@ -102,10 +102,10 @@ Eigen::VectorXd lumped_mass(const Surface& s) {
 }
 
 namespace {
-// Multithreaded OpenBLAS inside CHOLMOD's supernodal kernels is slower than one thread on the small dense
-// blocks of surface Laplacians, and far slower when the cores are busy (komainu_b_31k harmonic basis, load 7 on
-// 2 cores: 3.6 s vs 0.9 s). OpenBLAS reads OPENBLAS_NUM_THREADS before main, so set it through its API; looked up
-// at run time so that any BLAS works. The user's explicit OPENBLAS_NUM_THREADS wins.
+// Multithreaded OpenBLAS gains nothing on the small dense blocks of surface Laplacians (komainu_b_31k harmonic
+// basis on an idle 2-core machine: 0.25 s with 1 thread, 0.24 s with 2) and loses badly when the cores are
+// busy (load 7: 0.9 s vs 3.6 s, threads spin). OpenBLAS reads OPENBLAS_NUM_THREADS before main, so set it
+// through its API, looked up at run time so that any BLAS works. The user's explicit OPENBLAS_NUM_THREADS wins.
 void use_single_threaded_blas() {
   static const bool done = [] {
     if (std::getenv("OPENBLAS_NUM_THREADS") != nullptr) return true;
