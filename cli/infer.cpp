@@ -43,9 +43,8 @@ std::string format_matrix(const MatrixXi& m, const std::string& indent) {
   return out;
 }
 
-std::unique_ptr<InputMap> make_map(const InferArgs& o, const Surface& a, const Surface& b) {
-  TransportOptions transport;
-  transport.smoothness_weight = o.smoothness;
+// Usage errors about the map source, checked before any mesh is read.
+void check_map_source(const InferArgs& o) {
   const int sources = !o.vtpm.empty() + !o.v2v.empty() + !o.landmarks.empty() + !o.landmark_pairs.empty() +
                       !o.samples.empty() + !o.fmap.empty() + !o.softmap.empty() + o.project;
   if (sources != 1)
@@ -57,6 +56,11 @@ std::unique_ptr<InputMap> make_map(const InferArgs& o, const Surface& a, const S
   if (!o.fmap.empty() && !o.fmap_bases.empty() && o.fmap_eigen > 0)
     throw InputError("--fmap takes either --fmap-bases or --fmap-eigen, not both");
   if (!o.align_landmarks.empty() && !o.project) throw InputError("--align-landmarks goes with --project");
+}
+
+std::unique_ptr<InputMap> make_map(const InferArgs& o, const Surface& a, const Surface& b) {
+  TransportOptions transport;
+  transport.smoothness_weight = o.smoothness;
   if (!o.vtpm.empty()) return vtpm_map(a, b, o.vtpm, transport);
   if (!o.v2v.empty()) return v2v_map(a, b, o.v2v, transport);
   if (!o.landmarks.empty()) return landmark_map(a, b, o.landmarks[0], o.landmarks[1], transport);
@@ -93,6 +97,7 @@ int run_infer(const InferArgs& o) {
   auto log = [&](int min_level, const std::string& line) {
     if (level >= min_level) std::cerr << line << std::endl;
   };
+  check_map_source(o);
   const auto t_start = std::chrono::steady_clock::now();
   const Surface a = read_surface(o.mesh_a);
   const Surface b = read_surface(o.mesh_b);
