@@ -8,27 +8,13 @@
 #include <string>
 #include <utility>
 
+#include "common/union_find.h"
 #include "homap/error.h"
 
 namespace homap {
 namespace {
 
 using Wide = __int128;
-
-struct UnionFind {
-  std::vector<Index> parent;
-  explicit UnionFind(Index n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  Index find(Index x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  bool unite(Index a, Index b) {
-    a = find(a), b = find(b);
-    if (a == b) return false;
-    parent[a] = b;
-    return true;
-  }
-};
 
 Index closest_to_centroid(const Surface& s) {
   const Eigen::RowVector3d centroid = s.V().colwise().mean();

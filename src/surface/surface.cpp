@@ -7,22 +7,13 @@
 #include <queue>
 #include <string>
 
+#include "common/union_find.h"
 #include "homap/error.h"
 
 namespace homap {
 namespace {
 
 std::string prefix(const std::string& source) { return source.empty() ? std::string() : source + ": "; }
-
-struct UnionFind {
-  std::vector<Index> parent;
-  explicit UnionFind(Index n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  Index find(Index x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(Index a, Index b) { parent[find(a)] = find(b); }
-};
 
 // Outgoing halfedges grouped by tail vertex (CSR), so that twins are found by scanning a vertex's fan.
 struct OutgoingIndex {
