@@ -37,15 +37,6 @@ std::string read_file_contents(const std::string& path) {
 namespace {
 using namespace io_detail;
 
-std::string lowercase_extension(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  const size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
-
 /// Accumulates vertices and fan-triangulated polygons; the fan (p0, pk, pk+1) keeps the file's vertex indices.
 struct Builder {
   std::vector<double> xyz;

@@ -1,6 +1,8 @@
 #pragma once
 // Internal helpers for the hand-written mesh readers: whole-file buffers, line cursors, token parsing and
 // errors of the form "<file>:<line>: <what>". Hand-written because errors must name lines.
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -90,6 +92,16 @@ inline std::string quoted(std::string_view token) {
 
 inline bool all_finite(const double* xyz) {
   return std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
+}
+
+/// ".obj", ".off", ".ply", ... of a path, lowercased ("" when there is none).
+inline std::string lowercase_extension(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
 }
 
 }  // namespace homap::io_detail

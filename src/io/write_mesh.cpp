@@ -14,17 +14,11 @@
 #include "homap/error.h"
 #include "homap/io.h"
 
+#include "text.h"
+
 namespace homap {
 namespace {
-
-std::string lowercase_extension(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  const size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
+using io_detail::lowercase_extension;
 
 /// Shortest decimal text that reads back to exactly x.
 void put_double(std::string& out, double x) {
