@@ -1,5 +1,7 @@
 #include "matching/lattice.h"
 
+#include <limits>
+
 #include <cmath>
 #include <cstdlib>
 #include <vector>
@@ -169,6 +171,61 @@ bool enumerate_ball(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, doub
     }
   }
   return finish(true);
+}
+
+double closest_point(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, double radius, long long max_visits,
+                     const std::function<bool(const std::vector<i64>&)>& accept, std::vector<i64>& best,
+                     long long* visits_out, const std::function<bool()>& stop) {
+  const int d = static_cast<int>(R.rows());
+  long long visits = 0;
+  double found = std::numeric_limits<double>::infinity();
+  auto finish = [&](double value) {
+    if (visits_out) *visits_out = visits;
+    return value;
+  };
+  if (d == 0) {
+    best.clear();
+    return finish(accept(best) && radius > 0 ? 0.0 : found);
+  }
+  std::vector<i64> y(d), step(d);
+  std::vector<double> center(d), partial(d + 1, 0.0);
+  // Level i starts at the integer nearest its centre and then zig-zags outwards (nondecreasing distance).
+  auto open = [&](int i) {
+    double c = ystar(i);
+    for (int k = i + 1; k < d; ++k) c -= R(i, k) / R(i, i) * (static_cast<double>(y[k]) - ystar(k));
+    if (!(std::abs(c) < 1e15)) throw NumericalError("matching: closest-point centre out of range");
+    center[i] = c;
+    y[i] = static_cast<i64>(std::llround(c));
+    step[i] = c >= static_cast<double>(y[i]) ? 1 : -1;
+  };
+  auto next = [&](int i) {
+    y[i] += step[i];
+    step[i] = step[i] > 0 ? -step[i] - 1 : -step[i] + 1;
+  };
+  int i = d - 1;
+  open(i);
+  for (;;) {
+    if (++visits > max_visits) return finish(std::numeric_limits<double>::quiet_NaN());
+    if (stop && visits % 1024 == 0 && stop()) return finish(std::numeric_limits<double>::quiet_NaN());
+    const double t = R(i, i) * (static_cast<double>(y[i]) - center[i]);
+    const double p = partial[i + 1] + t * t;
+    if (p < radius) {
+      if (i == 0) {
+        if (accept(y)) {
+          radius = found = p;
+          best = y;
+        }
+        next(0);
+      } else {
+        partial[i] = p;
+        open(--i);
+      }
+      continue;
+    }
+    if (++i == d) break;  // every further sibling here is farther: back up
+    next(i);
+  }
+  return finish(found);
 }
 
 MatrixXl symplectic_basis(const MatrixXl& omega) {

@@ -37,6 +37,14 @@ bool enumerate_ball(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, doub
                     const std::function<void(const std::vector<i64>&)>& emit, long long* visits = nullptr,
                     const std::function<bool()>& stop = {});
 
+/// Schnorr–Euchner search for the integer y minimizing (y − y*)ᵀ RᵀR (y − y*) among those that `accept`,
+/// with squared distance < radius (the radius shrinks to each accepted point). Returns the squared
+/// distance (y in `best`), or +inf if no accepted point lies inside the radius. Returns NaN once more than
+/// max_visits nodes were visited or `stop` (polled every 1024 visits) returns true.
+double closest_point(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, double radius, long long max_visits,
+                     const std::function<bool(const std::vector<i64>&)>& accept, std::vector<i64>& best,
+                     long long* visits = nullptr, const std::function<bool()>& stop = {});
+
 /// A symplectic basis of an integer antisymmetric unimodular form: unimodular U with U Ω Uᵀ = J
 /// (J = [[0, I], [−I, 0]]), by exact congruence reduction (symplectic Gram–Schmidt with Euclid).
 /// Throws NumericalError if Ω is not antisymmetric unimodular or an entry would exceed kEntryLimit.

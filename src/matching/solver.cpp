@@ -11,10 +11,12 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 #include <vector>
 
 #include "homap/error.h"
 #include "homap/matching.h"
+#include "matching/assignment.h"
 #include "matching/lattice.h"
 #include "matching/solver.h"
 
@@ -26,6 +28,9 @@ constexpr long long kBaseCap = 4096;  // enumeration visits before a list extens
 constexpr int kDiveWidth = 32;        // children tried per level by the heuristic dive
 constexpr size_t kScreenScan = 48;    // list entries scanned per column when screening a child
 constexpr double kGrace = 0.02;       // seconds past the limit the fallback's local search may use
+constexpr size_t kPairList = 32;      // list entries per column that the pair bound combines
+constexpr double kPairSlack = 1.0;    // pair bound only where the column bound leaves this slack (units of s)
+constexpr size_t kNeighbourhoods = 3000;  // subsets of columns re-solved per size and pass (then sampled)
 
 struct Candidates {
   VectorXl z0;              // a point of the coset z0 + L_F
@@ -71,6 +76,8 @@ class Solver {
     for (int i = 0; i < n_; ++i) logdet += 2 * std::log(llt.matrixL()(i, i));
     s_ = std::exp(logdet / n_);
     ru_gap_ = opt_.runner_up_gap * s_;
+    right_dirs_ = transvection_directions(T_);
+    left_dirs_ = transvection_directions(K_);
     start_ = std::chrono::steady_clock::now();
   }
 
@@ -104,16 +111,31 @@ class Solver {
     if (!best_) throw NumericalError("matching: no feasible matrix found (symplectic basis out of range)");
     out.first_incumbent_objective = best_->objective;
 
-    // Iterative slack deepening from the root column bound.
-    double base = 0;
-    for (auto& c : root.cand) base += c.lower();
+    // Root bound (columns, then pairs). A large gap to the incumbent marks a hard instance: a narrow beam
+    // and neighbourhood search first, then slack deepening, paused once for wider beams.
+    const double base = timed_out_ ? 0 : root_bound(root, best_->objective);
     lower_ = std::min(base, best_->objective);
+    const bool hard = !timed_out_ && best_->objective - base > kPairSlack * s_;
+    if (hard) {
+      beam_search(root, 8, 12, 0.1 * opt_.time_limit);
+      improve_by_neighbourhoods(0.15 * opt_.time_limit);
+      pause_at_ = 0.25 * opt_.time_limit;
+    }
     bool optimum_proven = false;
     bool runner_up_proven = false;
-    for (double slack = s_ / 4; !timed_out_; slack *= 2) {
+    for (double slack = s_ / 4; !timed_out_;) {
       level_ = base + slack;
       search(root);
-      if (timed_out_) break;
+      if (timed_out_) {
+        if (std::isfinite(pause_at_) && !optimum_proven_ && elapsed() < opt_.time_limit) {
+          timed_out_ = false;
+          pause_at_ = kInf;
+          for (size_t width : {32, 128}) beam_search(root, width, 12, 0.45 * opt_.time_limit);
+          improve_by_neighbourhoods(0.55 * opt_.time_limit);
+          continue;  // the same level again
+        }
+        break;
+      }
       const double reached = threshold();
       if (!optimum_proven && (best_->objective < level_ || reached < level_)) {
         optimum_proven = optimum_proven_ = true;
@@ -124,6 +146,7 @@ class Solver {
       report_progress(true);
       if (optimum_proven && runner_up_proven) break;
       if (!std::isfinite(level_)) break;
+      slack *= 2;
     }
     out.best = best_->M;
     out.objective = best_->objective;
@@ -151,16 +174,19 @@ class Solver {
   int n_;
   Eigen::MatrixXd G_, C_;
   MatrixXl K_, T_, Kt_;
+  std::vector<VectorXl> right_dirs_, left_dirs_;  // transvection directions (see for_each_transvection)
   MatchingOptions opt_;
   double s_ = 1, ru_gap_ = 0;
   std::chrono::steady_clock::time_point start_;
   double last_progress_ = 0;
   long long ticks_ = 0, nodes_ = 0;
   bool timed_out_ = false, dive_ = false, ignore_limit_ = false, found_ = false, optimum_proven_ = false;
+  bool improving_ = false;       // neighbourhood search: only strictly better matrices count
   double proven_at_ = 0;
   double enum_seconds_ = 0;      // time spent in completed enumerations (with sorting)
   long long enum_visits_ = 0;    // their visits
   double level_ = kInf, lower_ = 0;
+  double pause_at_ = kInf;       // slack deepening yields once at this time to the wider heuristics
   std::optional<Solution> best_, second_;
 
   double elapsed() const {
@@ -181,7 +207,7 @@ class Solver {
     if (timed_out_) return true;
     ++ticks_;
     const double t = elapsed();
-    if (t > opt_.time_limit && !ignore_limit_) timed_out_ = true;
+    if ((t > opt_.time_limit || t > pause_at_) && !ignore_limit_) timed_out_ = true;
     if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
     report_progress(false);
     return timed_out_;
@@ -191,7 +217,7 @@ class Solver {
   /// enumeration finished just before the deadline is not followed by a long sort past it.
   long long affordable_visits() const {
     if (enum_visits_ < kBaseCap || !(enum_seconds_ > 0)) return LLONG_MAX;
-    double deadline = opt_.time_limit;
+    double deadline = std::min(opt_.time_limit, pause_at_);
     if (optimum_proven_) deadline = std::min(deadline, proven_at_ + opt_.runner_up_time_limit);
     const double remaining = std::max(0.0, deadline - elapsed());
     const double affordable = static_cast<double>(enum_visits_) / enum_seconds_ * remaining;
@@ -199,6 +225,7 @@ class Solver {
   }
 
   double threshold() const {
+    if (improving_) return best_->objective;
     double t = level_;
     if (best_) {
       if (opt_.runner_up) {
@@ -274,31 +301,53 @@ class Solver {
   }
 
   /// Calls visit(A, Bc, a, r) for every symplectic transvection M ← M(I + k v vᵀ T) (columns change by
-  /// k r_j a with a = M v, r = Tᵀ v) and M ← (I + k u uᵀ K) M (a = u, r_j = uᵀ K m_j), v, u ∈ {e_i, e_i ± e_j}:
-  /// the objective changes by A k² + 2 Bc k. visit returns false to stop.
+  /// k r_j a with a = M v, r = Tᵀ v) and M ← (I + k u uᵀ K) M (a = u, r_j = uᵀ K m_j), with v, u ∈ {d_i,
+  /// d_i ± d_j} over the unit vectors and a symplectic basis of the side's form (for forms far from J the
+  /// unit vectors alone miss the moves that matter): the objective changes by A k² + 2 Bc k. visit returns
+  /// false to stop.
   template <class Visit>
   void for_each_transvection(const MatrixXl& M, Visit&& visit) const {
     const Eigen::MatrixXd D = G_ * (M.cast<double>() - C_);  // column j: G (m_j − c_j)
     const MatrixXl KM = multiply(K_, M);
-    VectorXl a(n_), r(n_);
-    for (int side = 0; side < 2; ++side)
-      for (int i = 0; i < n_; ++i)
-        for (int j = i; j < n_; ++j)
+    const MatrixXl KMt = KM.transpose(), Tt = T_.transpose();
+    VectorXl a(n_), r(n_), v(n_);
+    for (int side = 0; side < 2; ++side) {
+      const std::vector<VectorXl>& dirs = side == 0 ? right_dirs_ : left_dirs_;
+      const int m = static_cast<int>(dirs.size());
+      for (int i = 0; i < m; ++i)
+        for (int j = i; j < m; ++j)
           for (int sign = (i == j ? 1 : -1); sign <= 1; sign += 2) {
+            v = dirs[i];
+            if (j != i) v += sign * dirs[j];
+            if (v.isZero()) continue;
             if (side == 0) {
-              a = M.col(i);
-              r = T_.row(i).transpose();
-              if (j != i) a += sign * M.col(j), r += sign * T_.row(j).transpose();
+              a = multiply(M, MatrixXl(v));
+              r = multiply(Tt, MatrixXl(v));
             } else {
-              a.setZero();
-              a(i) = 1;
-              r = KM.row(i).transpose();
-              if (j != i) a(j) += sign, r += sign * KM.row(j).transpose();
+              a = v;
+              r = multiply(KMt, MatrixXl(v));
             }
             if (a.isZero() || r.isZero()) continue;
             const Eigen::VectorXd ad = a.cast<double>(), rd = r.cast<double>();
             if (!visit(ad.dot(G_ * ad) * rd.squaredNorm(), ad.dot(D * rd), a, r)) return;
           }
+    }
+  }
+
+  /// Unit vectors, then the rows of a symplectic basis of `form` that are not unit vectors.
+  static std::vector<VectorXl> transvection_directions(const MatrixXl& form) {
+    const int n = static_cast<int>(form.rows());
+    std::vector<VectorXl> dirs;
+    for (int i = 0; i < n; ++i) dirs.push_back(VectorXl::Unit(n, i));
+    try {
+      const MatrixXl V = symplectic_basis(form);
+      for (int i = 0; i < n; ++i) {
+        const VectorXl w = V.row(i).transpose();
+        if ((w.array() != 0).count() > 1) dirs.push_back(w);
+      }
+    } catch (const NumericalError&) {  // entries out of range: unit vectors only
+    }
+    return dirs;
   }
 
   void apply_transvection(MatrixXl& M, const VectorXl& a, const VectorXl& r, i64 k) const {
@@ -362,6 +411,161 @@ class Solver {
     MatrixXl N = M;
     apply_transvection(N, a_best, r_best, k_best);
     return N;
+  }
+
+  // ---- root bound and neighbourhood search ----------------------------------------------------------------
+
+  /// max(column bound, pair bound) at the root, as a certified lower bound of the optimum given that the
+  /// incumbent costs thr (min with thr: the pair lists only cover points below thr).
+  double root_bound(Node& root, double thr) {
+    if (!root.reduced) reduce(root);
+    double total = root.cost;
+    for (int i = 0; i < static_cast<int>(root.free.size()); ++i) {
+      if (root.cand[i].cost.empty()) ensure(root, i, thr - total, 1);
+      if (timed_out_) return 0;
+      total += root.cand[i].lower();
+    }
+    if (total >= thr || root.free.size() < 3) return std::min(total, thr);
+    PairBounds pb;
+    if (!pair_bounds(root, thr, total, pb)) return thr;
+    if (timed_out_) return std::min(total, thr);
+    return std::min(thr, std::max(total, root.cost + pb.half));
+  }
+
+  /// Beam search over columns: per depth keeps the `width` partial matrices with the smallest column bound
+  /// (fixed cost plus every free column's cheapest admissible point, computed exactly in the child), each
+  /// expanding the `branch` cheapest candidates of its most confident column. Every completed matrix is
+  /// recorded. A primal heuristic: the dive commits to one greedy path, the beam keeps many; exact child
+  /// bounds matter when the forms are far from J (listed points then rarely pair, so screens say little).
+  void beam_search(const Node& root, size_t width, size_t branch, double deadline) {
+    std::vector<Node> level{root};
+    while (!level.empty()) {
+      std::vector<std::pair<double, Node>> children;
+      for (Node& node : level) {
+        if (tick() || elapsed() > deadline) return;
+        if (!node.reduced) reduce(node);
+        const int r = static_cast<int>(node.free.size());
+        if (r == 1) {
+          ensure(node, 0, kInf, 4, 2, kBaseCap * 4);
+          const Candidates& c = node.cand[0];
+          for (size_t e = 0; e < c.size() && e < 4; ++e) {
+            for (int l = 0; l < n_; ++l) node.M(l, node.free[0]) = c.point(e, n_)[l];
+            record(node.M);
+          }
+          continue;
+        }
+        // Most confident column by what the lists already know (a second entry can be expensive to find).
+        int p = 0;
+        double best_gap = -kInf;
+        for (int i = 0; i < r; ++i) {
+          const Candidates& c = node.cand[i];
+          const double gap = c.size() >= 2 ? c.cost[1] - c.cost[0] : c.frontier - c.lower();
+          if (gap > best_gap) best_gap = gap, p = i;
+        }
+        // Few nodes (near the root): branch wider, the right candidate may rank far down its list.
+        const size_t wide = std::max(branch, 4 * width / level.size());
+        ensure(node, p, kInf, wide, 2, kBaseCap * 4);
+        if (timed_out_) return;
+        for (size_t e = 0; e < node.cand[p].size() && e < wide; ++e) {
+          Node child = make_child(node, p, e);
+          reduce(child);
+          double bound = child.cost;
+          for (int i = 0; i < static_cast<int>(child.free.size()) && std::isfinite(bound); ++i) {
+            ensure(child, i, kInf, 1, 2, kBaseCap * 4);
+            bound += child.cand[i].cost.empty() ? kInf : child.cand[i].lower();
+          }
+          if (timed_out_) return;
+          if (std::isfinite(bound)) children.emplace_back(bound, std::move(child));
+        }
+      }
+      std::vector<size_t> order(children.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](size_t x, size_t y) { return children[x].first < children[y].first; });
+      if (order.size() > width) order.resize(width);
+      std::vector<Node> next;
+      next.reserve(order.size());
+      for (size_t q : order) next.push_back(std::move(children[q].second));
+      level = std::move(next);
+    }
+  }
+
+  /// The node whose free columns are `subset`, all others fixed to M's. M is unimodular, so the lattice
+  /// {z : m_iᵀ K z = 0, i ∉ subset} is spanned by the columns `subset` of N⁻¹, N = MᵀK, and m_j lies in
+  /// free column j's coset.
+  Node neighbourhood(const MatrixXl& M, const MatrixXl& Ninv, const std::vector<int>& subset) const {
+    Node node;
+    node.M = M;
+    node.free = subset;
+    node.cand.resize(subset.size());
+    node.B.resize(n_, static_cast<Eigen::Index>(subset.size()));
+    std::vector<char> in(n_, 0);
+    for (size_t i = 0; i < subset.size(); ++i) {
+      in[subset[i]] = 1;
+      node.cand[i].z0 = M.col(subset[i]);
+      node.B.col(static_cast<Eigen::Index>(i)) = Ninv.col(subset[i]);
+    }
+    node.KB = multiply(K_, node.B);
+    for (int j = 0; j < n_; ++j)
+      if (!in[j]) node.cost += column_cost(j, M.col(j).data());
+    return node;
+  }
+
+  /// Large-neighbourhood search: re-solves k columns exactly (k = 2, 3, 4) with the others fixed to the
+  /// incumbent and keeps strict improvements, repeating a size while it improves. Every subset when there
+  /// are at most kNeighbourhoods of them, else a seeded sample (deterministic). Stops at `deadline`.
+  void improve_by_neighbourhoods(double deadline) {
+    std::mt19937_64 rng(0x5eed);
+    const int kmax = std::min(n_ - 1, n_ <= 16 ? 4 : 3);
+    improving_ = true;
+    for (int k = 2; k <= kmax; ++k) {
+      bool improved = true;
+      for (int pass = 0; improved && pass < 8; ++pass) {
+        improved = false;
+        std::vector<std::vector<int>> subsets;
+        double count = 1;
+        for (int i = 0; i < k; ++i) count = count * (n_ - i) / (i + 1);
+        if (count <= static_cast<double>(kNeighbourhoods)) {
+          std::vector<int> s(k);
+          std::iota(s.begin(), s.end(), 0);
+          for (;;) {
+            subsets.push_back(s);
+            int i = k - 1;
+            while (i >= 0 && s[i] == n_ - k + i) --i;
+            if (i < 0) break;
+            ++s[i];
+            for (int t = i + 1; t < k; ++t) s[t] = s[t - 1] + 1;
+          }
+        } else {
+          std::vector<int> all(n_);
+          std::iota(all.begin(), all.end(), 0);
+          for (size_t q = 0; q < kNeighbourhoods; ++q) {
+            for (int i = 0; i < k; ++i) std::swap(all[i], all[i + rng() % (n_ - i)]);
+            std::vector<int> s(all.begin(), all.begin() + k);
+            std::sort(s.begin(), s.end());
+            subsets.push_back(s);
+          }
+        }
+        MatrixXl current;
+        std::optional<MatrixXl> Ninv;
+        for (const auto& subset : subsets) {
+          if (timed_out_ || elapsed() > deadline) {
+            improving_ = false;
+            return;
+          }
+          if (!Ninv || current != best_->M) {
+            current = best_->M;
+            Ninv = unimodular_inverse(multiply(current.transpose(), K_));
+            if (!Ninv) break;  // cannot happen for a verified incumbent
+          }
+          const double before = best_->objective;
+          Node node = neighbourhood(current, *Ninv, subset);
+          search(node);
+          if (best_->objective < before) improved = true;
+        }
+      }
+    }
+    improving_ = false;
   }
 
   // ---- lattice work at a node ---------------------------------------------------------------------------
@@ -442,9 +646,12 @@ class Solver {
     });
     c.cost.reserve(c.cost.size() + fresh.size());
     c.points.reserve(c.points.size() + fresh.size() * n_);
+    // A point listed by first_point sits at the old frontier and is found again: skip that copy.
+    const size_t tail = !c.cost.empty() && c.cost.back() >= c.frontier ? c.size() - 1 : SIZE_MAX;
     for (const auto& [f, e] : fresh) {
-      c.cost.push_back(f);
       const i64* pe = fresh_point(e);
+      if (tail != SIZE_MAX && f == c.cost[tail] && std::equal(pe, pe + n_, c.point(tail, n_))) continue;
+      c.cost.push_back(f);
       c.points.insert(c.points.end(), pe, pe + n_);
     }
     enum_seconds_ += elapsed() - started;
@@ -454,12 +661,54 @@ class Solver {
     return true;
   }
 
+  /// Lists the cheapest admissible point below `radius` of an empty candidate list, by a shrinking-radius
+  /// search (growing balls from the frontier revisit every closer point each time, which is slow when the
+  /// coset lies far from the target). False if the search hit its visit cap (nothing changes then).
+  bool first_point(Node& node, int i, double radius, long long cap) {
+    Candidates& c = node.cand[i];
+    const int j = node.free[i];
+    const int d = static_cast<int>(node.B.cols());
+    const Eigen::VectorXd y = center(node, j, c.z0);
+    const Eigen::VectorXd res = C_.col(j) - c.z0.cast<double>() - node.B.cast<double>() * y;
+    const double residual = std::max(0.0, res.dot(G_ * res));
+    const double ball = radius - residual + 1e-9 * (std::abs(radius) + s_);
+    std::vector<i64> z(n_), coef;
+    auto to_point = [&](const std::vector<i64>& a) {
+      for (int l = 0; l < n_; ++l) {
+        i128 v = c.z0(l);
+        for (int k = 0; k < d; ++k) v += static_cast<i128>(node.B(l, k)) * a[k];
+        z[l] = narrow(v);
+      }
+    };
+    long long visits = 0;
+    const double dist = closest_point(
+        node.R, y, ball, cap, [&](const std::vector<i64>& a) { to_point(a); return admissible(node.KB, z.data()); },
+        coef, &visits, [this] { return tick(); });
+    if (std::isnan(dist)) return false;
+    c.visits = std::max(c.visits, visits);
+    if (std::isinf(dist)) {  // no admissible point below the radius
+      c.frontier = std::max(c.frontier, radius);
+      return true;
+    }
+    to_point(coef);
+    const double f = column_cost(j, z.data());
+    c.cost.push_back(f);
+    c.points.insert(c.points.end(), z.begin(), z.end());
+    c.frontier = std::max(c.frontier, f);
+    return true;
+  }
+
   /// Completes the list of candidate i below `radius`, or stops once it has `want` entries; an infinite
   /// radius grows geometrically. With max_splits, gives up after that many oversized enumerations.
   void ensure(Node& node, int i, double radius, size_t want = SIZE_MAX, int max_splits = INT_MAX,
               long long max_cap = LLONG_MAX) {
     Candidates& c = node.cand[i];
     int splits = 0;
+    if (c.cost.empty() && want >= 1 && c.frontier < radius) {
+      if (!node.reduced) reduce(node);
+      first_point(node, i, radius, std::min(max_cap, kBaseCap * 64));
+      if (tick()) return;
+    }
     while (c.frontier < radius && c.size() < want) {
       if (c.frontier > 1e12 * (s_ + 1)) {  // no admissible point anywhere near: a dead end
         c.frontier = kInf;
@@ -481,8 +730,9 @@ class Solver {
     }
   }
 
-  /// Cheap bound for fixing column p := z: each other column's first compatible listed point.
-  double screen(const Node& node, int p, size_t e, double thr) const {
+  /// Cheap bound for fixing column p := z: each other column's first compatible listed point (stored in
+  /// lower[k] when given, for the pair screen).
+  double screen(const Node& node, int p, size_t e, double thr, std::vector<double>* lower = nullptr) const {
     const Candidates& cp = node.cand[p];
     const i64* z = cp.point(e, n_);
     VectorXl kz(n_);
@@ -505,10 +755,97 @@ class Solver {
           lb = ck.cost[q];
           break;
         }
+      if (lower) (*lower)[k] = lb;
       bound += lb;
       if (bound >= thr) return kInf;
     }
     return bound;
+  }
+
+  // ---- pair bound -----------------------------------------------------------------------------------------
+
+  struct PairBounds {
+    Eigen::MatrixXd P;          // P(i, k) <= f_i + f_k for every feasible completion (free-column indices)
+    double half = 0;            // ½ max derangement of P: bounds Σ_free f from below
+    std::vector<double> other;  // other[i] bounds Σ_{k≠i} f_k from below
+  };
+
+  /// P(i, k) = min f_i(a) + f_k(b) over listed a, b with aᵀ K b = T_ik, capped by what an unlisted point
+  /// could reach (frontier of one list plus the other's first entry). Lists are first extended to
+  /// kPairList entries below each column's budget. False if some pair admits no point below thr (prune).
+  bool pair_bounds(Node& node, double thr, double total, PairBounds& out) {
+    const int r = static_cast<int>(node.free.size());
+    std::vector<size_t> len(r);
+    std::vector<double> beyond(r);            // every admissible point outside the prefix costs >= this
+    std::vector<std::vector<i64>> kpoints(r);  // Kᵀ a for the prefix points a
+    for (int i = 0; i < r; ++i) {
+      Candidates& c = node.cand[i];
+      ensure(node, i, thr - (total - c.lower()), kPairList, 2, kBaseCap);
+      if (timed_out_) return true;
+      len[i] = std::min(c.size(), kPairList);
+      beyond[i] = len[i] < c.size() ? c.cost[len[i]] : c.frontier;
+      kpoints[i].resize(len[i] * n_);
+      for (size_t e = 0; e < len[i]; ++e) {
+        const i64* z = c.point(e, n_);
+        for (int l = 0; l < n_; ++l) {
+          i128 v = 0;
+          for (int a = 0; a < n_; ++a) v += static_cast<i128>(z[a]) * K_(a, l);
+          kpoints[i][e * n_ + l] = narrow(v);
+        }
+      }
+    }
+    out.P = Eigen::MatrixXd::Zero(r, r);
+    for (int i = 0; i < r; ++i)
+      for (int k = i + 1; k < r; ++k) {
+        const Candidates &ci = node.cand[i], &ck = node.cand[k];
+        const i64 t = T_(node.free[i], node.free[k]);
+        double best = std::min(beyond[i] + ck.lower(), ci.lower() + beyond[k]);
+        for (size_t a = 0; a < len[i] && ci.cost[a] + ck.lower() < best; ++a) {
+          const i64* ka = kpoints[i].data() + a * n_;
+          for (size_t b = 0; b < len[k] && ci.cost[a] + ck.cost[b] < best; ++b) {
+            const i64* zb = ck.point(b, n_);
+            i128 v = 0;
+            for (int l = 0; l < n_; ++l) v += static_cast<i128>(ka[l]) * zb[l];
+            if (v == t) {
+              best = ci.cost[a] + ck.cost[b];
+              break;
+            }
+          }
+        }
+        if (!(node.cost + best < thr)) return false;
+        out.P(i, k) = out.P(k, i) = best;
+      }
+    out.half = 0.5 * max_derangement_weight(out.P);
+    out.other.assign(r, 0);
+    for (int i = 0; i < r; ++i) {
+      double columns = total - node.cost - node.cand[i].lower();
+      if (r - 1 >= 2) {
+        Eigen::MatrixXd Q(r - 1, r - 1);
+        for (int a = 0, qa = 0; a < r; ++a) {
+          if (a == i) continue;
+          for (int b = 0, qb = 0; b < r; ++b)
+            if (b != i) Q(qa, qb++) = out.P(a, b);
+          ++qa;
+        }
+        columns = std::max(columns, 0.5 * max_derangement_weight(Q));
+      }
+      out.other[i] = columns;
+    }
+    return true;
+  }
+
+  /// Pair screen for fixing free column p: W(k, l) = max(P(k, l), lower[k] + lower[l]) over k, l ≠ p.
+  double pair_screen(const PairBounds& pb, int p, const std::vector<double>& lower) const {
+    const int r = static_cast<int>(lower.size());
+    if (r - 1 < 2) return 0;
+    Eigen::MatrixXd W(r - 1, r - 1);
+    for (int a = 0, qa = 0; a < r; ++a) {
+      if (a == p) continue;
+      for (int b = 0, qb = 0; b < r; ++b)
+        if (b != p) W(qa, qb++) = a == b ? 0 : std::max(pb.P(a, b), lower[a] + lower[b]);
+      ++qa;
+    }
+    return 0.5 * max_derangement_weight(W);
   }
 
   Node make_child(const Node& node, int p, size_t e) const {
@@ -616,6 +953,19 @@ class Solver {
       return;
     }
 
+    // Pair bound where the column bound leaves room: prunes, and bounds the other columns of a branch.
+    PairBounds pb;
+    const bool pairs = !dive_ && r >= 3 && thr - total > kPairSlack * s_;
+    if (pairs) {
+      if (!pair_bounds(node, thr, total, pb)) return;
+      if (timed_out_) return;
+      if (node.cost + pb.half >= thr) return;
+    }
+    auto others = [&](int i) {  // lower bound of Σ_{k≠i} f_k
+      const double columns = total - node.cost - node.cand[i].lower();
+      return pairs ? std::max(columns, pb.other[i]) : columns;
+    };
+
     // Branching column: fewest candidates within its budget (forced columns first), ties → most confident.
     int p = 0;
     double best_count = kInf, best_gap = -kInf;
@@ -626,7 +976,7 @@ class Solver {
         ensure(node, i, kInf, 2);
         count = 0;
       } else {
-        const double budget = thr - (total - c.lower());
+        const double budget = thr - node.cost - others(i);
         ensure(node, i, budget, SIZE_MAX, 2, kBaseCap);
         count = static_cast<double>(std::lower_bound(c.cost.begin(), c.cost.end(), budget) - c.cost.begin());
         if (c.frontier < budget) {  // incomplete: extrapolate by the ball volume ~ radius^{d/2}
@@ -644,7 +994,7 @@ class Solver {
     }
 
     Candidates& cp = node.cand[p];
-    const double rest = total - node.cost - cp.lower();  // Σ_{k≠p} LB_k
+    const double rest = others(p);
     if (dive_)
       ensure(node, p, kInf, kDiveWidth);
     else
@@ -652,9 +1002,11 @@ class Solver {
     if (timed_out_) return;
     const size_t limit = dive_ ? std::min<size_t>(kDiveWidth, cp.size()) : cp.size();
     std::vector<std::pair<double, size_t>> children;
+    std::vector<double> lower(r, 0);
     for (size_t e = 0; e < limit; ++e) {
       if (node.cost + cp.cost[e] + rest >= thr) break;
-      const double b = screen(node, p, e, thr);
+      double b = screen(node, p, e, thr, pairs ? &lower : nullptr);
+      if (pairs && b < thr) b = std::max(b, node.cost + cp.cost[e] + pair_screen(pb, p, lower));
       if (b < thr) children.emplace_back(b, e);
       if (tick()) return;
     }

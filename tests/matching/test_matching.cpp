@@ -8,11 +8,14 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <numeric>
 #include <random>
 #include <vector>
 
 #include "homap/error.h"
 #include "homap/matching.h"
+#include "matching/assignment.h"
 #include "matching/lattice.h"
 
 namespace homap {
@@ -463,6 +466,132 @@ TEST(MatchingInput, ObjectiveAndSymplecticHelpers) {
   shifted(0, 0) += 1;
   EXPECT_NEAR(matching_objective(inst.problem, shifted), inst.problem.gram(0, 0), 1e-9);
   EXPECT_THROW(matching_objective(inst.problem, MatrixXi::Zero(3, 3)), InputError);
+}
+
+}  // namespace
+}  // namespace homap
+
+// ---- pair bound, closest point, invariants of the search ------------------------------------------------------
+
+namespace homap {
+namespace {
+
+TEST(MatchingLattice, MaxDerangementAgreesWithBruteForce) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(-3, 5);
+  for (int r = 2; r <= 7; ++r)
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::MatrixXd P(r, r);
+      for (int i = 0; i < P.size(); ++i) P(i) = u(rng);
+      if (trial % 2) P = (0.5 * (P + P.transpose())).eval();  // the solver's case: symmetric
+      std::vector<int> s(r);
+      std::iota(s.begin(), s.end(), 0);
+      double brute = -std::numeric_limits<double>::infinity();
+      do {
+        bool fixed = false;
+        double w = 0;
+        for (int i = 0; i < r; ++i) fixed |= s[i] == i, w += P(i, s[i]);
+        if (!fixed) brute = std::max(brute, w);
+      } while (std::next_permutation(s.begin(), s.end()));
+      std::vector<int> sigma;
+      const double got = matching_detail::max_derangement_weight(P, &sigma);
+      EXPECT_NEAR(got, brute, 1e-9) << "r = " << r;
+      double w = 0;
+      for (int i = 0; i < r; ++i) {
+        EXPECT_NE(sigma[i], i);
+        w += P(i, sigma[i]);
+      }
+      EXPECT_DOUBLE_EQ(w, got);
+    }
+  EXPECT_THROW(matching_detail::max_derangement_weight(Eigen::MatrixXd::Zero(1, 1)), NumericalError);
+}
+
+TEST(MatchingLattice, ClosestAcceptedPointAgreesWithBallEnumeration) {
+  std::mt19937_64 rng(32);
+  std::uniform_real_distribution<double> u(-4, 4);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int d = 1 + trial % 4;
+    const Eigen::MatrixXd Q = random_spd(d, 30, rng);
+    const Eigen::MatrixXd R = Q.llt().matrixU();
+    Eigen::VectorXd ystar(d);
+    for (int i = 0; i < d; ++i) ystar(i) = u(rng);
+    // Accept only points with an odd coordinate sum and not the origin: the nearest point is often rejected.
+    auto accept = [](const std::vector<i64>& y) {
+      i64 sum = 0;
+      bool zero = true;
+      for (i64 v : y) sum += v, zero &= v == 0;
+      return !zero && (sum % 2 != 0);
+    };
+    std::vector<i64> best;
+    const double got = matching_detail::closest_point(R, ystar, std::numeric_limits<double>::infinity(), 1 << 22,
+                                                      accept, best);
+    double brute = std::numeric_limits<double>::infinity();
+    ASSERT_TRUE(matching_detail::enumerate_ball(R, ystar, 4 * Q.trace() + 50, 1 << 24, [&](const std::vector<i64>& y) {
+      if (!accept(y)) return;
+      Eigen::VectorXd v(d);
+      for (int i = 0; i < d; ++i) v(i) = static_cast<double>(y[i]) - ystar(i);
+      brute = std::min(brute, v.dot(Q * v));
+    }));
+    ASSERT_TRUE(std::isfinite(brute));
+    EXPECT_NEAR(got, brute, 1e-9 * (1 + brute));
+    ASSERT_TRUE(accept(best));
+    // A radius below the optimum finds nothing; an exhausted visit budget says so (NaN).
+    EXPECT_TRUE(std::isinf(matching_detail::closest_point(R, ystar, 0.999 * brute, 1 << 22, accept, best)));
+    EXPECT_TRUE(std::isnan(matching_detail::closest_point(R, ystar, std::numeric_limits<double>::infinity(), 0,
+                                                          accept, best)));
+  }
+}
+
+// The optimum does not depend on the bases the problem is written in, although every lattice, list, pair bound
+// and heuristic path inside the solver does: rows changed by a unimodular W (G' = WᵀGW, C' = W⁻¹C,
+// Ω_B' = W⁻¹Ω_B W^{-T}) and columns permuted (C' = CP, Ω_A' = PᵀΩ_A P) give the same proven objective.
+TEST(Matching, ProvenOptimumIsInvariantUnderRowBasisChangeAndColumnPermutation) {
+  int proven = 0;
+  for (int k = 0; k < 6; ++k) {
+    const double sigma = k < 3 ? 0.3 : 0.5;
+    const auto inst = planted_matching_instance(3, sigma, 30, k % 2 == 0, 500 + k);
+    const MatchingProblem& p = inst.problem;
+    const int n = 6;
+    MatchingOptions o;
+    o.time_limit = 20;
+    o.runner_up = false;
+    const MatchingResult base = solve_symplectic_matching(p, o);
+    expect_valid(p, base);
+    if (base.status != MatchingStatus::Optimal) continue;
+    ++proven;
+    EXPECT_LE(base.objective, matching_objective(p, inst.planted) + 1e-9);
+
+    const auto W = planted_matching_instance(3, 0.0, 10, false, 900 + k).problem.omega_a;  // Uᵀ J U: unimodular
+    const MatrixXl Wl = W.cast<i64>();
+    const MatrixXl Winv = *matching_detail::unimodular_inverse(Wl);
+    MatchingProblem rows = p;
+    rows.gram = W.cast<double>().transpose() * p.gram * W.cast<double>();
+    rows.gram = (0.5 * (rows.gram + rows.gram.transpose())).eval();
+    rows.target = Winv.cast<double>() * p.target;
+    rows.omega_b = matching_detail::multiply(matching_detail::multiply(Winv, p.omega_b.cast<i64>()),
+                                             MatrixXl(Winv.transpose()))
+                       .cast<int>();
+    const MatchingResult r1 = solve_symplectic_matching(rows, o);
+    expect_valid(rows, r1);
+    ASSERT_EQ(r1.status, MatchingStatus::Optimal);
+    EXPECT_NEAR(r1.objective, base.objective, 1e-7 * (1 + base.objective));
+    EXPECT_NEAR(matching_objective(p, MatrixXi(W * r1.cohomology_map)), base.objective, 1e-7 * (1 + base.objective));
+
+    std::vector<int> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    std::mt19937_64 rng(700 + k);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    MatrixXi P = MatrixXi::Zero(n, n);
+    for (int j = 0; j < n; ++j) P(perm[j], j) = 1;
+    MatchingProblem cols = p;
+    cols.target = p.target * P.cast<double>();
+    cols.omega_a = P.transpose() * p.omega_a * P;
+    const MatchingResult r2 = solve_symplectic_matching(cols, o);
+    expect_valid(cols, r2);
+    ASSERT_EQ(r2.status, MatchingStatus::Optimal);
+    EXPECT_NEAR(r2.objective, base.objective, 1e-7 * (1 + base.objective));
+  }
+  EXPECT_GE(proven, 4);
 }
 
 }  // namespace
