@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -143,6 +144,10 @@ int run_infer(const InferArgs& o) {
   if (r.matching.runner_up)
     log(1, fmt::format("            runner-up objective {:.6g} ({:.3g}x the optimum)", r.matching.runner_up_objective,
                        r.matching.runner_up_objective / std::max(r.matching.objective, 1e-300)));
+  if (!r.matching.uninformative_columns.empty())
+    log(1, fmt::format("warning:    the map carries no information about A's cohomology class(es) {} (their "
+                       "transported forms round to 0); those matching columns follow from the constraints alone",
+                       fmt::join(r.matching.uninformative_columns, ", ")));
   log(2, fmt::format("            map: {} samples, {} clamped, {} filled, {} near zero", r.map_stats.samples,
                      r.map_stats.clamped, r.map_stats.filled, r.map_stats.near_zero));
 

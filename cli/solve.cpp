@@ -1,6 +1,7 @@
 // homap solve instance.json [-o result.json] [--time-limit S]: the exact symplectic matching solver alone.
 // Input keys: gram (G), target (C), omega_a, omega_b (lists of lists). Output keys: cohomology_map,
-// homology_map, objective, lower_bound, status, nodes, runner_up ({cohomology_map, objective} or null), seconds.
+// homology_map, objective, lower_bound, status, nodes, runner_up ({cohomology_map, objective} or null),
+// uninformative_columns (columns of C nearest to 0), seconds.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -109,6 +110,7 @@ int run(const SolveArgs& args) {
     out["runner_up"] = json{{"cohomology_map", to_json(*r.runner_up)}, {"objective", r.runner_up_objective}};
   else
     out["runner_up"] = nullptr;
+  out["uninformative_columns"] = r.uninformative_columns;
   out["seconds"] = r.seconds;
   const std::string text = out.dump(2) + "\n";
   if (args.output.empty())

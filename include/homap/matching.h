@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace homap {
 
@@ -49,12 +50,20 @@ struct MatchingResult {
   double first_incumbent_objective = 0;
   double unit = 1;                        ///< s = det(G)^{1/n}, the natural cost unit
   double proof_seconds = 0;               ///< when optimality was proven (status optimal), else = seconds
+  /// Columns j whose target c_j is nearer (in the G-metric) to 0 than to any other integer vector: the input
+  /// carries no information about class j (an undersampled handle), so column j of the answer is decided
+  /// by the constraints and G alone and is ambiguous; see uninformative_columns().
+  std::vector<int> uninformative_columns;
   double seconds = 0;
 };
 
 /// Throws InputError for shape mismatches, non-SPD G, non-finite C, or Ω that is not antisymmetric and
 /// unimodular; never returns an unverified matrix. Deterministic for the same input.
 MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const MatchingOptions& options = {});
+
+/// The columns j of `target` for which 0 is a nearest integer vector in the metric of `gram` (a tie with a
+/// nonzero vector counts too). A unimodular matrix has no zero column, so for these the data proposes nothing.
+std::vector<int> uninformative_columns(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& target);
 
 /// The objective Σ_j (m_j − c_j)ᵀ G (m_j − c_j) of any matrix.
 double matching_objective(const MatchingProblem& problem, const MatrixXi& cohomology_map);

@@ -399,7 +399,8 @@ def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True, runner_up_gap=4
 
     Returns a dict: "cohomology_map" and "homology_map" (M = M̄⁻ᵀ) (n, n) int64, "objective", "lower_bound",
     "status" ("optimal" | "time_limit"), "nodes", "runner_up" (None or {"cohomology_map", "objective"}),
-    "runner_up_lower_bound", "runner_up_proven", "unit" (det(G)^{1/n}), "seconds".
+    "runner_up_lower_bound", "runner_up_proven", "unit" (det(G)^{1/n}), "uninformative_columns" (columns j of C
+    nearest to 0: the data says nothing about them), "seconds".
     """
     G = _v.real_array(G, "G", (None, None))
     n = G.shape[0]

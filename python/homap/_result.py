@@ -30,6 +30,7 @@ class Result:
     - ``period_matrix``: (n, n) float64, Eq. (16) before rounding
     - ``objective``, ``lower_bound``, ``residual_constant``, ``runner_up_lower_bound``: floats
     - ``status``: "optimal" or "time_limit"
+    - ``uninformative_columns``: list of int, columns of C that round to 0 (the map does not see class j)
     - ``runner_up``: None or dict {"cohomology_map": (n, n) int64, "objective": float}
     - ``settings``, ``solver`` (with "gram" as an (n, n) array), ``map``, ``harmonic_residuals``, ``timings``:
       dicts

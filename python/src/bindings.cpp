@@ -313,6 +313,7 @@ PYBIND11_MODULE(_homap, m) {
         out["runner_up_lower_bound"] = r.runner_up_objective;
         out["runner_up_proven"] = r.runner_up_proven;
         out["unit"] = r.unit;
+        out["uninformative_columns"] = r.uninformative_columns;
         out["seconds"] = r.seconds;
         return out;
       },

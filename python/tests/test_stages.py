@@ -173,6 +173,17 @@ def test_solve_genus1_against_brute_force():
             assert out["runner_up"]["objective"] >= out["objective"] - 1e-12
 
 
+def test_solve_flags_uninformative_columns():
+    # A genus-2 target whose second column is (nearly) zero: the map says nothing about that class.
+    J = np.array([[0, 0, 1, 0], [0, 0, 0, 1], [-1, 0, 0, 0], [0, -1, 0, 0]])
+    C = np.eye(4) + 0.05 * np.arange(16).reshape(4, 4) / 16
+    C[:, 1] = [0.1, -0.2, 0.05, 0.0]
+    out = homap.solve(np.eye(4), C, J, J, time_limit=5)
+    assert out["uninformative_columns"] == [1]
+    assert (out["cohomology_map"] @ J @ out["cohomology_map"].T == J).all()
+    assert homap.solve(np.eye(4), np.eye(4), J, J)["uninformative_columns"] == []
+
+
 def test_solve_reproduces_infer(example):
     cli = example["cli"]
     out = homap.solve(np.array(cli["solver"]["gram"]), np.array(cli["unconstrained_cohomology_map"]),

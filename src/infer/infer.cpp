@@ -149,6 +149,7 @@ std::string result_json(const InferResult& r, const Surface& a, const Surface& b
   else
     j["runner_up"] = nullptr;
   j["runner_up_lower_bound"] = r.matching.runner_up_objective;
+  j["uninformative_columns"] = r.matching.uninformative_columns;
   j["settings"] = {{"objective", to_string(r.objective)}, {"metric", to_string(r.metric)}};
   j["solver"] = {{"nodes", r.matching.nodes},
                  {"seconds", r.matching.seconds},

@@ -1,6 +1,8 @@
 // Public API of the matching stage: input validation, exact verification of every returned matrix.
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -83,6 +85,28 @@ double matching_objective(const MatchingProblem& problem, const MatrixXi& M) {
   return total;
 }
 
+std::vector<int> uninformative_columns(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& target) {
+  const Eigen::Index n = gram.rows();
+  std::vector<int> out;
+  if (n == 0) return out;
+  // Nearest lattice points are searched in an LLL basis of Zⁿ (G-metric), which keeps ill-conditioned G cheap.
+  MatrixXl B = MatrixXl::Identity(n, n);
+  lll_reduce(B, gram);
+  const Eigen::MatrixXd Bd = B.cast<double>();
+  const Eigen::MatrixXd R = Eigen::LLT<Eigen::MatrixXd>(Bd.transpose() * gram * Bd).matrixU();
+  const Eigen::MatrixXd Binv = Bd.inverse();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Eigen::VectorXd c = target.col(j);
+    const double origin = c.dot(gram * c);
+    std::vector<i64> y;
+    const double nearest = closest_point(
+        R, Binv * c, origin, 1 << 20,
+        [](const std::vector<i64>& v) { return std::any_of(v.begin(), v.end(), [](i64 x) { return x != 0; }); }, y);
+    if (std::isinf(nearest)) out.push_back(static_cast<int>(j));  // no nonzero point is closer than 0
+  }
+  return out;
+}
+
 MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const MatchingOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const Eigen::Index n = problem.gram.rows();
@@ -147,6 +171,7 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
   result.first_incumbent_objective = out.first_incumbent_objective;
   result.unit = out.unit;
   result.proof_seconds = out.proof_seconds;
+  result.uninformative_columns = uninformative_columns(G, problem.target);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

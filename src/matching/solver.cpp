@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <queue>
 #include <random>
 #include <vector>
 
@@ -81,7 +82,8 @@ class Solver {
     start_ = std::chrono::steady_clock::now();
   }
 
-  SolverOutput run() {
+  /// Every column free, nothing listed yet.
+  Node fresh_root() const {
     Node root;
     for (int j = 0; j < n_; ++j) root.free.push_back(j);
     root.cand.resize(n_);
@@ -89,6 +91,11 @@ class Solver {
     root.M = MatrixXl::Zero(n_, n_);
     root.B = MatrixXl::Identity(n_, n_);
     root.KB = K_;
+    return root;
+  }
+
+  SolverOutput run() {
+    Node root = fresh_root();
 
     SolverOutput out;
     // Always-available feasible start from symplectic bases of both forms (exact, before any search).
@@ -111,31 +118,18 @@ class Solver {
     if (!best_) throw NumericalError("matching: no feasible matrix found (symplectic basis out of range)");
     out.first_incumbent_objective = best_->objective;
 
-    // Root bound (columns, then pairs). A large gap to the incumbent marks a hard instance: a narrow beam
-    // and neighbourhood search first, then slack deepening, paused once for wider beams.
+    // Root bound (columns, then pairs). A large gap to the incumbent marks a hard instance, on which slack
+    // deepening yields twice to the primal heuristics (improve_incumbent).
     const double base = timed_out_ ? 0 : root_bound(root, best_->objective);
     lower_ = std::min(base, best_->objective);
     const bool hard = !timed_out_ && best_->objective - base > kPairSlack * s_;
-    if (hard) {
-      beam_search(root, 8, 12, 0.1 * opt_.time_limit);
-      improve_by_neighbourhoods(0.15 * opt_.time_limit);
-      pause_at_ = 0.25 * opt_.time_limit;
-    }
+    if (hard) pause_at_ = 0.05 * opt_.time_limit;
     bool optimum_proven = false;
     bool runner_up_proven = false;
     for (double slack = s_ / 4; !timed_out_;) {
       level_ = base + slack;
       search(root);
-      if (timed_out_) {
-        if (std::isfinite(pause_at_) && !optimum_proven_ && elapsed() < opt_.time_limit) {
-          timed_out_ = false;
-          pause_at_ = kInf;
-          for (size_t width : {32, 128}) beam_search(root, width, 12, 0.45 * opt_.time_limit);
-          improve_by_neighbourhoods(0.55 * opt_.time_limit);
-          continue;  // the same level again
-        }
-        break;
-      }
+      if (timed_out_) break;
       const double reached = threshold();
       if (!optimum_proven && (best_->objective < level_ || reached < level_)) {
         optimum_proven = optimum_proven_ = true;
@@ -186,7 +180,8 @@ class Solver {
   double enum_seconds_ = 0;      // time spent in completed enumerations (with sorting)
   long long enum_visits_ = 0;    // their visits
   double level_ = kInf, lower_ = 0;
-  double pause_at_ = kInf;       // slack deepening yields once at this time to the wider heuristics
+  double pause_at_ = kInf;       // when the search next yields to improve_incumbent()
+  int pauses_ = 0;
   std::optional<Solution> best_, second_;
 
   double elapsed() const {
@@ -207,10 +202,31 @@ class Solver {
     if (timed_out_) return true;
     ++ticks_;
     const double t = elapsed();
-    if ((t > opt_.time_limit || t > pause_at_) && !ignore_limit_) timed_out_ = true;
+    if (t > opt_.time_limit && !ignore_limit_) timed_out_ = true;
     if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
+    if (!timed_out_ && t > pause_at_ && !optimum_proven_) improve_incumbent();
     report_progress(false);
     return timed_out_;
+  }
+
+  /// On a hard instance that slack deepening has not closed by pause_at_, works on the incumbent from
+  /// inside the search (which then continues where it was, with a threshold that can only have dropped):
+  /// a narrow beam and neighbourhood search at 5 % of the time limit (until 25 %), wider beams at 35 % (until
+  /// 65 %).
+  void improve_incumbent() {
+    const double limit = opt_.time_limit;
+    pause_at_ = kInf;
+    // The beams start from a fresh root: the search's root lists depend on how far it got, and the
+    // heuristics should not (the same instance gives the same incumbents).
+    const Node root = fresh_root();
+    if (pauses_++ == 0) {
+      beam_search(root, 8, 12, 0.2 * limit);
+      improve_by_neighbourhoods(0.25 * limit);
+      pause_at_ = 0.35 * limit;
+    } else {
+      for (size_t width : {32, 128}) beam_search(root, width, 12, 0.6 * limit);
+      improve_by_neighbourhoods(0.65 * limit);
+    }
   }
 
   /// Enumeration visits (with their sorting) that fit in the remaining time at the rate seen so far, so an
@@ -441,6 +457,7 @@ class Solver {
     std::vector<Node> level{root};
     while (!level.empty()) {
       std::vector<std::pair<double, Node>> children;
+      std::priority_queue<double> kept;  // the `width` smallest child bounds so far
       for (Node& node : level) {
         if (tick() || elapsed() > deadline) return;
         if (!node.reduced) reduce(node);
@@ -467,15 +484,26 @@ class Solver {
         ensure(node, p, kInf, wide, 2, kBaseCap * 4);
         if (timed_out_) return;
         for (size_t e = 0; e < node.cand[p].size() && e < wide; ++e) {
+          // Cheap lower bound first (listed points), then exact column bounds, abandoning the child once
+          // it cannot make the `width` best of this level.
+          const double cut = kept.size() == width ? kept.top() : kInf;
+          if (screen(node, p, e, cut) >= cut) continue;
           Node child = make_child(node, p, e);
           reduce(child);
           double bound = child.cost;
-          for (int i = 0; i < static_cast<int>(child.free.size()) && std::isfinite(bound); ++i) {
-            ensure(child, i, kInf, 1, 2, kBaseCap * 4);
-            bound += child.cand[i].cost.empty() ? kInf : child.cand[i].lower();
+          for (auto& c : child.cand) bound += c.lower();
+          for (int i = 0; i < static_cast<int>(child.free.size()) && bound < cut; ++i) {
+            Candidates& c = child.cand[i];
+            if (!c.cost.empty()) continue;
+            const double before = c.lower();
+            ensure(child, i, cut - (bound - before), 1, 2, kBaseCap * 4);
+            bound += (c.cost.empty() ? std::max(c.frontier, cut) : c.lower()) - before;
           }
           if (timed_out_) return;
-          if (std::isfinite(bound)) children.emplace_back(bound, std::move(child));
+          if (!(bound < cut)) continue;
+          kept.push(bound);
+          if (kept.size() > width) kept.pop();
+          children.emplace_back(bound, std::move(child));
         }
       }
       std::vector<size_t> order(children.size());

@@ -66,6 +66,7 @@ TEST_F(InferCli, WritesASymplecticResult) {
   const nlohmann::json j = nlohmann::json::parse(file);
   EXPECT_EQ(j["genus"], 2);
   EXPECT_EQ(j["status"], "optimal");
+  EXPECT_EQ(j["uninformative_columns"], nlohmann::json::array());  // the example map sees every handle
   const Matrix M = j["homology_map"], omega_a = j["intersection_form_a"], omega_b = j["intersection_form_b"];
   EXPECT_EQ(product(transpose(M), product(omega_b, M)), omega_a);
   EXPECT_NE(r.err.find("[solve]"), std::string::npos) << "progress lines go to stderr";

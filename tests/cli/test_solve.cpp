@@ -85,9 +85,10 @@ TEST_F(SolveCli, SolvesPlantedInstanceAndWritesAllKeys) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   json res = json::parse(std::ifstream(out));
   for (const char* key : {"cohomology_map", "homology_map", "objective", "lower_bound", "status", "nodes",
-                          "runner_up", "seconds"})
+                          "runner_up", "uninformative_columns", "seconds"})
     EXPECT_TRUE(res.contains(key)) << key;
-  EXPECT_EQ(res.size(), 8u);
+  EXPECT_EQ(res.size(), 9u);
+  EXPECT_EQ(res["uninformative_columns"], json::array());  // a good target: every column informative
   const Mat M = res["cohomology_map"].get<Mat>();
   const Mat H = res["homology_map"].get<Mat>();
   EXPECT_EQ(M, planted);

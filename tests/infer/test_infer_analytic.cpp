@@ -57,7 +57,8 @@ TEST(Infer, ResultJsonHasTheDocumentedKeys) {
   const std::string json = result_json(r, torus, torus);
   for (const char* key : {"\"genus\"", "\"homology_map\"", "\"cohomology_map\"", "\"intersection_form_a\"",
                           "\"intersection_form_b\"", "\"basis_a\"", "\"basis_b\"", "\"unconstrained_cohomology_map\"",
-                          "\"objective\"", "\"lower_bound\"", "\"status\"", "\"runner_up\"", "\"map\"",
+                          "\"objective\"", "\"lower_bound\"", "\"status\"", "\"runner_up\"",
+                          "\"uninformative_columns\"", "\"map\"",
                           "\"timings\"", "\"samples\"", "\"clamped\"", "\"load\"", "\"solve\"", "\"total\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
   EXPECT_EQ(r.matching.homology_map, MatrixXi::Identity(2, 2));

@@ -278,7 +278,37 @@ TEST(Matching, DegenerateTargetsGiveValidAnswers) {
       if (r.status == MatchingStatus::TimeLimit) {
         EXPECT_LT(r.lower_bound, r.objective + 1e-9);
       }
+      if (kind == 0) {
+        std::vector<int> all(n);
+        std::iota(all.begin(), all.end(), 0);
+        EXPECT_EQ(r.uninformative_columns, all);
+      }
+      if (kind == 1) {
+        EXPECT_EQ(r.uninformative_columns, (std::vector<int>{0, n - 1}));
+      }
     }
+}
+
+TEST(Matching, UninformativeColumnsAreThoseNearestToZero) {
+  // G = I: the origin is nearest iff every |c_i| <= 1/2 (a tie counts as uninformative).
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(4, 4);
+  Eigen::MatrixXd C = Eigen::MatrixXd::Identity(4, 4);
+  C.col(1) << 0.49, -0.3, 0.1, 0.0;
+  C.col(2) << 0.51, 0.0, 0.0, 0.0;
+  C.col(3) << 0.5, 0.0, 0.0, 0.0;
+  EXPECT_EQ(uninformative_columns(I, C), (std::vector<int>{1, 3}));
+  // The metric decides, not rounding: c = (0.45, 0.45) rounds to 0, and 0 is nearest for G = I, but for the
+  // sheared G = [[1, 0.9], [0.9, 1]] the point (1, 0) is nearer (0.0595 against 0.7695).
+  Eigen::MatrixXd sheared(2, 2);
+  sheared << 1, 0.9, 0.9, 1;
+  const Eigen::MatrixXd c2 = Eigen::MatrixXd::Constant(2, 2, 0.45);
+  EXPECT_TRUE(uninformative_columns(sheared, c2).empty());
+  EXPECT_EQ(uninformative_columns(Eigen::MatrixXd::Identity(2, 2), c2), (std::vector<int>{0, 1}));
+  // Planted instances with little noise: every column informative.
+  for (int g = 1; g <= 8; ++g) {
+    const auto inst = planted_matching_instance(g, 0.1, 50, g % 2 == 0, 40 + g);
+    EXPECT_TRUE(uninformative_columns(inst.problem.gram, inst.problem.target).empty()) << "g = " << g;
+  }
 }
 
 TEST(Matching, TimeLimitZeroStillReturnsAVerifiedMatrix) {
