@@ -120,7 +120,9 @@ class Solver {
 
     // Root bound (columns, then pairs). A large gap to the incumbent marks a hard instance, on which slack
     // deepening yields twice to the primal heuristics (improve_incumbent).
-    const double base = timed_out_ ? 0 : root_bound(root, best_->objective);
+    double columns = 0;  // valid whatever the lists hold: each lower() bounds its column
+    for (const auto& c : root.cand) columns += c.lower();
+    const double base = timed_out_ ? std::min(columns, best_->objective) : root_bound(root, best_->objective);
     lower_ = std::min(base, best_->objective);
     const bool hard = !timed_out_ && best_->objective - base > kPairSlack * s_;
     if (hard) pause_at_ = 0.05 * opt_.time_limit;
@@ -960,7 +962,10 @@ class Solver {
       Candidates& c = node.cand[i];
       if (!c.cost.empty()) continue;
       const double before = c.lower();
-      ensure(node, i, thr - (total - before), 1);
+      if (dive_)  // the dive backtracks past columns it cannot fill cheaply
+        ensure(node, i, kInf, 1, 2, kBaseCap * 4);
+      else
+        ensure(node, i, thr - (total - before), 1);
       if (timed_out_) return;
       total += c.lower() - before;
       if (total >= thr) return;
@@ -1001,7 +1006,7 @@ class Solver {
       Candidates& c = node.cand[i];
       double count;
       if (dive_) {
-        ensure(node, i, kInf, 2);
+        ensure(node, i, kInf, 2, 2, kBaseCap * 4);  // a second entry only ranks columns: capped
         count = 0;
       } else {
         const double budget = thr - node.cost - others(i);
@@ -1024,7 +1029,7 @@ class Solver {
     Candidates& cp = node.cand[p];
     const double rest = others(p);
     if (dive_)
-      ensure(node, p, kInf, kDiveWidth);
+      ensure(node, p, kInf, kDiveWidth, 2, kBaseCap * 4);
     else
       ensure(node, p, thr - node.cost - rest);
     if (timed_out_) return;
