@@ -77,6 +77,7 @@ class Solver {
     for (int i = 0; i < n_; ++i) logdet += 2 * std::log(llt.matrixL()(i, i));
     s_ = std::exp(logdet / n_);
     ru_gap_ = opt_.runner_up_gap * s_;
+    Tinv_ = *unimodular_inverse(T_);  // T is unimodular (validated): Ω_A
     right_dirs_ = transvection_directions(T_);
     left_dirs_ = transvection_directions(K_);
     start_ = std::chrono::steady_clock::now();
@@ -102,7 +103,11 @@ class Solver {
     std::optional<MatrixXl> fallback = symplectic_fallback();
     // Heuristic start: a lookahead dive with no threshold, then transvection local search.
     dive_ = true;
-    search(root);
+    try {
+      search(root);
+    } catch (const NumericalError&) {  // the dive left the exact entry range: start from the fallback
+      root = fresh_root();
+    }
     dive_ = false;
     if (fallback && (!best_ || timed_out_)) {  // the dive ran out of time: polish the fallback briefly
       local_search(*fallback, 100000, std::max(opt_.time_limit, elapsed()) + kGrace);
@@ -130,7 +135,12 @@ class Solver {
     bool runner_up_proven = false;
     for (double slack = s_ / 4; !timed_out_;) {
       level_ = base + slack;
-      search(root);
+      try {
+        search(root);
+      } catch (const NumericalError&) {  // lattice entries out of exact range: stop with what is certified
+        improving_ = false;
+        break;
+      }
       if (timed_out_) break;
       const double reached = threshold();
       if (!optimum_proven && (best_->objective < level_ || reached < level_)) {
@@ -169,7 +179,7 @@ class Solver {
 
   int n_;
   Eigen::MatrixXd G_, C_;
-  MatrixXl K_, T_, Kt_;
+  MatrixXl K_, T_, Kt_, Tinv_;
   std::vector<VectorXl> right_dirs_, left_dirs_;  // transvection directions (see for_each_transvection)
   MatchingOptions opt_;
   double s_ = 1, ru_gap_ = 0;
@@ -216,12 +226,22 @@ class Solver {
   /// a narrow beam and neighbourhood search at 5 % of the time limit (until 25 %), wider beams at 35 % (until
   /// 65 %).
   void improve_incumbent() {
-    const double limit = opt_.time_limit;
     pause_at_ = kInf;
     // The beams start from a fresh root: the search's root lists depend on how far it got, and the
     // heuristics should not (the same instance gives the same incumbents).
     const Node root = fresh_root();
-    if (pauses_++ == 0) {
+    // A heuristic that runs out of the exact entry range just stops: it only ever adds verified incumbents.
+    try {
+      run_heuristics(root, pauses_++ == 0);
+    } catch (const NumericalError&) {
+      improving_ = false;
+    }
+  }
+
+
+  void run_heuristics(const Node& root, bool first) {
+    const double limit = opt_.time_limit;
+    if (first) {
       beam_search(root, 8, 12, 0.2 * limit);
       improve_by_neighbourhoods(0.25 * limit);
       pause_at_ = 0.35 * limit;
@@ -585,12 +605,14 @@ class Solver {
           }
           if (!Ninv || current != best_->M) {
             current = best_->M;
-            Ninv = unimodular_inverse(multiply(current.transpose(), K_));
-            if (!Ninv) break;  // cannot happen for a verified incumbent
+            Ninv = multiply(current, Tinv_);  // (MᵀK)⁻¹ = M T⁻¹ since MᵀKM = T: no elimination, no blow-up
           }
           const double before = best_->objective;
-          Node node = neighbourhood(current, *Ninv, subset);
-          search(node);
+          try {
+            Node node = neighbourhood(current, *Ninv, subset);
+            search(node);
+          } catch (const NumericalError&) {  // entries out of exact range in this neighbourhood: skip it
+          }
           if (best_->objective < before) improved = true;
         }
       }

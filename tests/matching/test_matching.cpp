@@ -378,6 +378,18 @@ TEST(Matching, ShortTimeLimitsOnHardInstancesReturnVerifiedMatrices) {
   }
 }
 
+// Non-canonical forms at genus 16 with zeroed target columns drive incumbents to large entries; a heuristic or
+// search step that would leave the exact 2^31 entry range must end that step, not the solve (this instance,
+// the benchmark's "g = 16, degen" cell, once threw from the neighbourhood search).
+TEST(Matching, LargeEntriesEndAStepNotTheSolve) {
+  const unsigned long long seed = 7919ull * 16 + 104729ull + 1000;
+  std::mt19937_64 rng(seed);
+  const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
+  auto inst = planted_matching_instance(16, 0.1, condition, false, seed);
+  for (int z = 0; z < 8; ++z) inst.problem.target.col((z * 7 + 1) % 32).setZero();
+  expect_prompt_valid_answer(inst.problem, 1.0, true);
+}
+
 TEST(Matching, ProgressCallbackAndDeterminism) {
   const auto inst = planted_matching_instance(4, 0.3, 30, true, 3);
   int calls = 0;
