@@ -654,16 +654,33 @@ class Solver {
     return y;
   }
 
+  /// The enumeration ball of free column i for costs below `radius`: centre y* in lattice coordinates
+  /// and squared radius (cost = residual + distance², the residual being the coset's distance from c_j).
+  std::pair<Eigen::VectorXd, double> coset_ball(const Node& node, int i, double radius) const {
+    const Candidates& c = node.cand[i];
+    const int j = node.free[i];
+    Eigen::VectorXd y = center(node, j, c.z0);
+    const Eigen::VectorXd r = C_.col(j) - c.z0.cast<double>() - node.B.cast<double>() * y;
+    const double residual = std::max(0.0, r.dot(G_ * r));
+    return {std::move(y), radius - residual + 1e-9 * (std::abs(radius) + s_)};
+  }
+
+  /// z = z0 + B a: the coset point of free column i with lattice coordinates a.
+  void coset_point(const Node& node, int i, const std::vector<i64>& a, std::vector<i64>& z) const {
+    const VectorXl& z0 = node.cand[i].z0;
+    for (int l = 0; l < n_; ++l) {
+      i128 v = z0(l);
+      for (Eigen::Index k = 0; k < node.B.cols(); ++k) v += static_cast<i128>(node.B(l, k)) * a[k];
+      z[l] = narrow(v);
+    }
+  }
+
   /// Appends the admissible coset points with frontier <= cost < radius; false if the enumeration would
   /// visit more than cap nodes (then nothing changes).
   bool extend(Node& node, int i, double radius, long long cap) {
     Candidates& c = node.cand[i];
     const int j = node.free[i];
-    const int d = static_cast<int>(node.B.cols());
-    const Eigen::VectorXd y = center(node, j, c.z0);
-    const Eigen::VectorXd r = C_.col(j) - c.z0.cast<double>() - node.B.cast<double>() * y;
-    const double residual = std::max(0.0, r.dot(G_ * r));
-    const double ball = radius - residual + 1e-9 * (std::abs(radius) + s_);
+    const auto [y, ball] = coset_ball(node, i, radius);
     // Chunked flat storage: ball enumerations can emit millions of points; per-point vectors cost more to
     // allocate and free than the enumeration, and regrowing one huge vector copies hundreds of MB between
     // two deadline checks.
@@ -677,11 +694,7 @@ class Solver {
     const bool complete = enumerate_ball(
         node.R, y, ball, cap,
         [&](const std::vector<i64>& coef) {
-          for (int l = 0; l < n_; ++l) {
-            i128 v = c.z0(l);
-            for (int k = 0; k < d; ++k) v += static_cast<i128>(node.B(l, k)) * coef[k];
-            z[l] = narrow(v);
-          }
+          coset_point(node, i, coef, z);
           const double f = column_cost(j, z.data());
           if (f >= c.frontier && f < radius && admissible(node.KB, z.data())) {
             if (fresh.size() % kChunk == 0) chunks.emplace_back().reserve(kChunk * n_);
@@ -719,22 +732,15 @@ class Solver {
   bool first_point(Node& node, int i, double radius, long long cap) {
     Candidates& c = node.cand[i];
     const int j = node.free[i];
-    const int d = static_cast<int>(node.B.cols());
-    const Eigen::VectorXd y = center(node, j, c.z0);
-    const Eigen::VectorXd res = C_.col(j) - c.z0.cast<double>() - node.B.cast<double>() * y;
-    const double residual = std::max(0.0, res.dot(G_ * res));
-    const double ball = radius - residual + 1e-9 * (std::abs(radius) + s_);
+    const auto [y, ball] = coset_ball(node, i, radius);
     std::vector<i64> z(n_), coef;
-    auto to_point = [&](const std::vector<i64>& a) {
-      for (int l = 0; l < n_; ++l) {
-        i128 v = c.z0(l);
-        for (int k = 0; k < d; ++k) v += static_cast<i128>(node.B(l, k)) * a[k];
-        z[l] = narrow(v);
-      }
-    };
     long long visits = 0;
     const double dist = closest_point(
-        node.R, y, ball, cap, [&](const std::vector<i64>& a) { to_point(a); return admissible(node.KB, z.data()); },
+        node.R, y, ball, cap,
+        [&](const std::vector<i64>& a) {
+          coset_point(node, i, a, z);
+          return admissible(node.KB, z.data());
+        },
         coef, &visits, [this] { return tick(); });
     if (std::isnan(dist)) return false;
     c.visits = std::max(c.visits, visits);
@@ -742,7 +748,7 @@ class Solver {
       c.frontier = std::max(c.frontier, radius);
       return true;
     }
-    to_point(coef);
+    coset_point(node, i, coef, z);
     const double f = column_cost(j, z.data());
     c.cost.push_back(f);
     c.points.insert(c.points.end(), z.begin(), z.end());
