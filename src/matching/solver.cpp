@@ -463,7 +463,8 @@ class Solver {
       if (timed_out_) return 0;
       total += root.cand[i].lower();
     }
-    if (total >= thr || root.free.size() < 3) return std::min(total, thr);
+    // As in the search: pairs only where the column bound leaves room (easy instances skip the work).
+    if (total >= thr - kPairSlack * s_ || root.free.size() < 3) return std::min(total, thr);
     PairBounds pb;
     if (!pair_bounds(root, thr, total, pb)) return thr;
     if (timed_out_) return std::min(total, thr);
