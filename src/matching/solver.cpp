@@ -31,6 +31,7 @@ constexpr size_t kScreenScan = 48;    // list entries scanned per column when sc
 constexpr double kGrace = 0.02;       // seconds past the limit the fallback's local search may use
 constexpr size_t kPairList = 32;      // list entries per column that the pair bound combines
 constexpr double kPairSlack = 1.0;    // pair bound only where the column bound leaves this slack (units of s)
+constexpr int kPairOthersAll = 12;    // up to this many free columns, every column's budget uses pairs
 constexpr size_t kNeighbourhoods = 3000;  // subsets of columns re-solved per size and pass (then sampled)
 
 struct Candidates {
@@ -875,22 +876,27 @@ class Solver {
         out.P(i, k) = out.P(k, i) = best;
       }
     out.half = 0.5 * max_derangement_weight(out.P);
-    out.other.assign(r, 0);
-    for (int i = 0; i < r; ++i) {
-      double columns = total - node.cost - node.cand[i].lower();
-      if (r - 1 >= 2) {
-        Eigen::MatrixXd Q(r - 1, r - 1);
-        for (int a = 0, qa = 0; a < r; ++a) {
-          if (a == i) continue;
-          for (int b = 0, qb = 0; b < r; ++b)
-            if (b != i) Q(qa, qb++) = out.P(a, b);
-          ++qa;
-        }
-        columns = std::max(columns, 0.5 * max_derangement_weight(Q));
-      }
-      out.other[i] = columns;
-    }
+    out.other.assign(r, std::numeric_limits<double>::quiet_NaN());  // filled on demand by pair_others
     return true;
+  }
+
+  /// Lower bound of Σ_{k≠i} f_k: the column bounds, or half the max derangement of P without column i
+  /// (computed once per column on demand: r of them cost O(r⁴)).
+  double pair_others(const Node& node, double total, PairBounds& pb, int i) const {
+    const double columns = total - node.cost - node.cand[i].lower();
+    const int r = static_cast<int>(node.free.size());
+    if (r - 1 < 2) return columns;
+    if (std::isnan(pb.other[i])) {
+      Eigen::MatrixXd Q(r - 1, r - 1);
+      for (int a = 0, qa = 0; a < r; ++a) {
+        if (a == i) continue;
+        for (int b = 0, qb = 0; b < r; ++b)
+          if (b != i) Q(qa, qb++) = pb.P(a, b);
+        ++qa;
+      }
+      pb.other[i] = 0.5 * max_derangement_weight(Q);
+    }
+    return std::max(columns, pb.other[i]);
   }
 
   /// Pair screen for fixing free column p: W(k, l) = max(P(k, l), lower[k] + lower[l]) over k, l ≠ p.
@@ -1023,9 +1029,11 @@ class Solver {
       if (timed_out_) return;
       if (node.cost + pb.half >= thr) return;
     }
-    auto others = [&](int i) {  // lower bound of Σ_{k≠i} f_k
-      const double columns = total - node.cost - node.cand[i].lower();
-      return pairs ? std::max(columns, pb.other[i]) : columns;
+    // Lower bound of Σ_{k≠i} f_k; with many columns the pair version only for the branching column (the
+    // column choice then uses column bounds).
+    auto others = [&](int i, bool chosen) {
+      if (pairs && (chosen || r <= kPairOthersAll)) return pair_others(node, total, pb, i);
+      return total - node.cost - node.cand[i].lower();
     };
 
     // Branching column: fewest candidates within its budget (forced columns first), ties → most confident.
@@ -1038,7 +1046,7 @@ class Solver {
         ensure(node, i, kInf, 2, 2, kBaseCap * 4);  // a second entry only ranks columns: capped
         count = 0;
       } else {
-        const double budget = thr - node.cost - others(i);
+        const double budget = thr - node.cost - others(i, false);
         ensure(node, i, budget, SIZE_MAX, 2, kBaseCap);
         count = static_cast<double>(std::lower_bound(c.cost.begin(), c.cost.end(), budget) - c.cost.begin());
         if (c.frontier < budget) {  // incomplete: extrapolate by the ball volume ~ radius^{d/2}
@@ -1056,7 +1064,7 @@ class Solver {
     }
 
     Candidates& cp = node.cand[p];
-    const double rest = others(p);
+    const double rest = others(p, true);
     if (dive_)
       ensure(node, p, kInf, kDiveWidth, 2, kBaseCap * 4);
     else
