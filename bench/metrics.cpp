@@ -24,16 +24,11 @@
 #include "homap/infer.h"
 #include "homap/io.h"
 #include "homap/maps.h"
+#include "reference_pairs.h"
 
 using namespace homap;
 
 namespace {
-
-struct Pair {
-  std::string name, a, b;
-  std::function<std::unique_ptr<InputMap>(const Surface&, const Surface&, const std::string&)> map;
-  bool landmarks = false;  // a handful of points: degraded by dropping landmarks, not by keeping 0.5% of them
-};
 
 // One way of degrading a point map. Landmark maps have 9–29 points, so they get their own subset sizes.
 struct Degradation {
@@ -103,42 +98,8 @@ int main(int argc, char** argv) {
     std::cerr << "bench_metrics: " << dir << " is absent; nothing to measure\n";
     return 0;
   }
-  const auto vtpm = [](std::string file) {
-    return [file](const Surface& a, const Surface& b, const std::string& d) { return vtpm_map(a, b, d + "/" + file); };
-  };
-  // The pairs of bench/pipeline.cpp.
-  const std::vector<Pair> all_pairs = {
-      {"double torus id (Fig. 2)", "double_torus_round_iso.obj", "double_torus_blocky.obj",
-       vtpm("double_torus_round_iso_on_blocky_id.vtpm")},
-      {"double torus handle twist (Fig. 2)", "double_torus_round_iso.obj", "double_torus_blocky.obj",
-       vtpm("double_torus_round_iso_on_blocky_handle_twist.vtpm")},
-      {"double torus half twist (Fig. 2)", "double_torus_round_iso.obj", "double_torus_blocky.obj",
-       vtpm("double_torus_round_iso_on_blocky_half_twist.vtpm")},
-      {"double torus full twist (Fig. 18)", "double_torus_round_iso.obj", "double_torus_blocky.obj",
-       vtpm("double_torus_round_iso_on_blocky_full_twist.vtpm")},
-      {"bob -> donut vtpm (Fig. 5)", "bob_tri.obj", "donut.obj", vtpm("bob_tri_on_donut.vtpm")},
-      {"bob -> donut landmarks", "bob_tri.obj", "donut.obj",
-       [](const Surface& a, const Surface& b, const std::string& d) {
-         return landmark_map(a, b, d + "/bob_tri_donut.pinned", d + "/donut_bob.pinned");
-       },
-       true},
-      {"pretzel -> three hole (Fig. 11)", "pretzel.obj", "three_hole_smooth.obj",
-       vtpm("pretzel_on_three_hole_smooth.vtpm")},
-      {"pyramid -> eiffel landmarks (Fig. 9)", "pyramid_frame.obj", "eiffel_tower.obj",
-       [](const Surface& a, const Surface& b, const std::string& d) {
-         return landmark_map(a, b, d + "/pyramid_frame.pinned", d + "/eiffel_tower.pinned");
-       },
-       true},
-      {"shrec07 108 -> 105 projection (Fig. 7)", "shrec07_108.off", "shrec07_105.off",
-       [](const Surface& a, const Surface& b, const std::string& d) {
-         ProjectionOptions o;
-         o.align_with = read_landmarks(d + "/shrec07_108.vts", d + "/shrec07_105.vts", a, b);
-         return projection_map(a, b, o);
-       }},
-      {"komainu 25k -> 31k projection (Fig. 8 meshes)", "komainu_a_25k.obj", "komainu_b_31k.obj",
-       [](const Surface& a, const Surface& b, const std::string&) { return projection_map(a, b); }},
-  };
-  std::vector<Pair> pairs;
+  const std::vector<bench::ReferencePair> all_pairs = bench::reference_pairs();
+  std::vector<bench::ReferencePair> pairs;
   std::vector<unsigned> pair_ids;  // position in all_pairs, so that the seeds do not depend on the filter
   for (size_t i = 0; i < all_pairs.size(); ++i)
     if (all_pairs[i].name.find(filter) != std::string::npos) {
@@ -163,7 +124,7 @@ int main(int argc, char** argv) {
               "metric | max abs(C − periods) | solve s |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (size_t k = 0; k < pairs.size(); ++k) {
-    const Pair& p = pairs[k];
+    const bench::ReferencePair& p = pairs[k];
     const Surface a = read_surface(dir + "/" + p.a);
     const Surface b = read_surface(dir + "/" + p.b);
     const auto map = p.map(a, b, dir);
@@ -204,7 +165,7 @@ int main(int argc, char** argv) {
     std::vector<Tally> total[2];
     total[0].resize(levels.size()), total[1].resize(levels.size());
     for (size_t k : rows) {
-      const Pair& p = pairs[k];
+      const bench::ReferencePair& p = pairs[k];
       Reference& ref = refs[k];
       const Surface a = read_surface(dir + "/" + p.a);
       const Surface b = read_surface(dir + "/" + p.b);

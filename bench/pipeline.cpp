@@ -12,6 +12,7 @@
 #include "homap/infer.h"
 #include "homap/io.h"
 #include "homap/maps.h"
+#include "reference_pairs.h"
 
 using namespace homap;
 
@@ -22,11 +23,6 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-struct Pair {
-  std::string name, a, b;
-  std::function<std::unique_ptr<InputMap>(const Surface&, const Surface&, const std::string&)> map;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -36,41 +32,10 @@ int main(int argc, char** argv) {
     std::cerr << "bench_pipeline: " << dir << " is absent; nothing to measure\n";
     return 0;
   }
-  const auto vtpm = [](std::string file) {
-    return [file](const Surface& a, const Surface& b, const std::string& d) { return vtpm_map(a, b, d + "/" + file); };
-  };
-  const std::vector<Pair> pairs = {
-      {"double torus id (Fig. 2)", "double_torus_round_iso.obj", "double_torus_blocky.obj",
-       vtpm("double_torus_round_iso_on_blocky_id.vtpm")},
-      {"double torus handle twist (Fig. 2)", "double_torus_round_iso.obj", "double_torus_blocky.obj",
-       vtpm("double_torus_round_iso_on_blocky_handle_twist.vtpm")},
-      {"double torus half twist (Fig. 2)", "double_torus_round_iso.obj", "double_torus_blocky.obj",
-       vtpm("double_torus_round_iso_on_blocky_half_twist.vtpm")},
-      {"double torus full twist (Fig. 18)", "double_torus_round_iso.obj", "double_torus_blocky.obj",
-       vtpm("double_torus_round_iso_on_blocky_full_twist.vtpm")},
-      {"bob -> donut vtpm (Fig. 5)", "bob_tri.obj", "donut.obj", vtpm("bob_tri_on_donut.vtpm")},
-      {"bob -> donut landmarks", "bob_tri.obj", "donut.obj",
-       [](const Surface& a, const Surface& b, const std::string& d) {
-         return landmark_map(a, b, d + "/bob_tri_donut.pinned", d + "/donut_bob.pinned");
-       }},
-      {"pretzel -> three hole (Fig. 11)", "pretzel.obj", "three_hole_smooth.obj",
-       vtpm("pretzel_on_three_hole_smooth.vtpm")},
-      {"pyramid -> eiffel landmarks (Fig. 9)", "pyramid_frame.obj", "eiffel_tower.obj",
-       [](const Surface& a, const Surface& b, const std::string& d) {
-         return landmark_map(a, b, d + "/pyramid_frame.pinned", d + "/eiffel_tower.pinned");
-       }},
-      {"shrec07 108 -> 105 projection (Fig. 7)", "shrec07_108.off", "shrec07_105.off",
-       [](const Surface& a, const Surface& b, const std::string& d) {
-         ProjectionOptions o;
-         o.align_with = read_landmarks(d + "/shrec07_108.vts", d + "/shrec07_105.vts", a, b);
-         return projection_map(a, b, o);
-       }},
-      {"komainu 25k -> 31k projection (Fig. 8 meshes)", "komainu_a_25k.obj", "komainu_b_31k.obj",
-       [](const Surface& a, const Surface& b, const std::string&) { return projection_map(a, b); }},
-  };
+  const std::vector<bench::ReferencePair> pairs = bench::reference_pairs();
   std::printf("| pair | g | V_A | V_B | load | basis | harmonic | map+transport | solve | total | status | nodes |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const Pair& p : pairs) {
+  for (const bench::ReferencePair& p : pairs) {
     std::vector<double> load, basis, harmonic, transport, solve, total;
     std::string status;
     long long nodes = 0;
