@@ -132,6 +132,28 @@ def shortest_loop_in_class(V, F, loops, h, through=None, max_starts=8, max_state
     return np.array(_homap.shortest_loop_in_class(s, basis, h, through, max_starts, max_states), dtype=np.int64)
 
 
+def transfer_loops(VA, FA, VB, FB, result, loops_on_a, max_starts=8, max_states=20_000_000):
+    """Shortest loops on B in the image classes of loops on A (as ``homap transfer``, Sec. 6.4).
+
+    ``result``: a Result of ``infer`` (or ``Result.from_json`` of a result.json) for these meshes: its
+    ``basis_a``, ``basis_b`` and ``homology_map`` M are used; for each closed vertex sequence on A with class
+    h_A, the loop on B is a shortest loop in class M h_A (``max_starts``, ``max_states`` as in
+    shortest_loop_in_class). Returns a list of int64 arrays, empty for null-homologous loops.
+    """
+    a, b = _surface(VA, FA, "A"), _surface(VB, FB, "B")
+    for key in ("basis_a", "basis_b", "homology_map"):
+        if not hasattr(result, key):
+            raise ValueError(f"result: expected a homap Result (from infer or Result.from_json), missing {key!r}")
+    basis_a = _loops(a, result.basis_a, "result.basis_a")
+    basis_b = _loops(b, result.basis_b, "result.basis_b")
+    M = _v.integer_matrix(result.homology_map, "result.homology_map", (len(basis_b), len(basis_a)))
+    loops = _loops(a, loops_on_a, "loops_on_a")
+    max_starts = _v.integer(max_starts, "max_starts", 0)
+    max_states = _v.integer(max_states, "max_states", 1)
+    images = _homap.transfer_loops(a, basis_a, b, basis_b, M, loops, max_starts, max_states)
+    return [np.array(loop, dtype=np.int64) for loop in images]
+
+
 # ---- Operators --------------------------------------------------------------------------------------------------
 
 def cotan_laplacian(V, F):
@@ -239,13 +261,15 @@ def _dense_or_file(x, name):
     return _v.real_array(x, name, (None, None))
 
 
-def _fmap(a, b, fmap, smoothness):
+def _fmap(a, b, fmap, smoothness, transposed=False):
     if _v.is_path(fmap) or isinstance(fmap, np.ndarray):
         fmap = (fmap, None, None)
     if not isinstance(fmap, (tuple, list)) or len(fmap) != 3:
         raise ValueError("fmap: expected C or (C, PhiA, PhiB), each an array or a file path")
     C, phi_a, phi_b = fmap
     C = _dense_or_file(C, "fmap[0] (C)")
+    if transposed:
+        C = np.ascontiguousarray(C.T)
     if (phi_a is None) != (phi_b is None):
         raise ValueError("fmap: give both bases PhiA and PhiB, or neither (then both are Laplacian eigenbases)")
     if phi_a is None:
@@ -269,16 +293,16 @@ def _fmap(a, b, fmap, smoothness):
     return _homap.functional_map(a, b, C, phi_a, phi_b, False, smoothness)
 
 
-def _softmap(a, b, softmap, smoothness):
+def _softmap(a, b, softmap, smoothness, transposed=False):
     if _v.is_path(softmap):
-        return _homap.soft_map_file(a, b, _v.existing_file(softmap, "softmap"), False, smoothness)
+        return _homap.soft_map_file(a, b, _v.existing_file(softmap, "softmap"), bool(transposed), smoothness)
     try:
         import scipy.sparse as sp
     except ImportError:  # pragma: no cover
         raise ValueError("softmap: arrays need scipy.sparse") from None
     if not sp.issparse(softmap):
         raise ValueError(f"softmap: expected a scipy.sparse matrix or a .mtx path, got {type(softmap).__name__}")
-    W = sp.coo_matrix(softmap)
+    W = sp.coo_matrix(softmap.T if transposed else softmap)
     if W.shape != (b.num_vertices, a.num_vertices):
         raise ValueError(f"softmap: expected shape (n_B, n_A) = ({b.num_vertices}, {a.num_vertices}), got {W.shape}")
     if W.dtype.kind not in "fiu":
@@ -308,7 +332,8 @@ def _projection(a, b, align_landmarks, align_scale, smoothness):
 
 def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, fmap=None, softmap=None,
           project=False, align_landmarks=None, align_scale=False, objective="alignment", metric="edges",
-          time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness=1e-3):
+          time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness=1e-3,
+          fmap_transposed=False, softmap_transposed=False):
     """Infers the homology map A -> B from an input map (the whole method, as ``homap infer``).
 
     A is (VA (n_A, 3), FA (m_A, 3)), B is (VB (n_B, 3), FB (m_B, 3)); both must have the same genus g.
@@ -328,6 +353,8 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
       pyFM's point maps ``p2p_21`` go the other way (for each vertex of mesh2, a vertex of mesh1).
     - ``softmap``: scipy.sparse (n_B, n_A) non-negative weights (row b = weights of B's vertex b over A's
       vertices), or a Matrix Market path.
+    - ``fmap_transposed`` / ``softmap_transposed``: the given C is the k_A x k_B transpose / the soft map is
+      (n_A, n_B) (as the CLI's --fmap-transposed / --softmap-transposed; for files written the other way).
     - ``project=True``: closest-point projection of A's vertices onto B, after a rigid alignment from
       ``align_landmarks`` (same forms as ``landmarks``; ``align_scale=True`` also fits a uniform scale).
 
@@ -375,9 +402,9 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
     elif kind == "samples":
         m = _samples(a, b, samples, smoothness)
     elif kind == "fmap":
-        m = _fmap(a, b, fmap, smoothness)
+        m = _fmap(a, b, fmap, smoothness, fmap_transposed)
     elif kind == "softmap":
-        m = _softmap(a, b, softmap, smoothness)
+        m = _softmap(a, b, softmap, smoothness, softmap_transposed)
     else:
         m = _projection(a, b, align_landmarks, align_scale, smoothness)
     t_map = time.perf_counter() - t0 - t_load

@@ -134,6 +134,23 @@ PYBIND11_MODULE(_homap, m) {
         return loop_vertices(s, loop);
       },
       py::call_guard<py::gil_scoped_release>());
+  m.def(
+      "transfer_loops",
+      [](const Surface& a, const VertexLoops& basis_a, const Surface& b, const VertexLoops& basis_b,
+         const MatrixXi& homology_map, const VertexLoops& loops_on_a, int max_starts, std::size_t max_states) {
+        std::vector<Loop> loops;
+        for (const auto& l : loops_on_a) loops.push_back(loop_from_vertices(a, l));
+        LoopSearchOptions options;
+        options.max_starts = max_starts;
+        options.max_states = max_states;
+        const std::vector<Loop> images = transfer_loops(a, basis_from_vertex_loops(a, basis_a), b,
+                                                        basis_from_vertex_loops(b, basis_b), homology_map, loops,
+                                                        options);
+        VertexLoops out;
+        for (const Loop& l : images) out.push_back(loop_vertices(b, l));
+        return out;
+      },
+      py::call_guard<py::gil_scoped_release>());
 
   // ---- Input maps (each keeps both surfaces alive) --------------------------------------------------------------
   py::class_<InputMap>(m, "InputMap");

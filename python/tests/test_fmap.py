@@ -63,6 +63,21 @@ def test_fmap_files_match_cli(example, spectral, tmp_path):
     assert_same_result(homap.infer(*args, fmap=(s["C"], s["phi_a"], s["phi_b"])), cli)
 
 
+def test_fmap_transposed_matches_cli_flag(example, spectral, tmp_path):
+    """A C file written k_A x k_B (the transpose) with --fmap-transposed / fmap_transposed=True."""
+    s = spectral
+    paths = [tmp_path / n for n in ("Ct.npy", "phiA.npy", "phiB.npy")]
+    for p, x in zip(paths, (s["C"].T, s["phi_a"], s["phi_b"])):
+        np.save(p, x)
+    cli = cli_infer(tmp_path, "fmap_t", example["A"], example["B"], "--fmap", paths[0], "--fmap-bases", *paths[1:],
+                    "--fmap-transposed")
+    args = (example["VA"], example["FA"], example["VB"], example["FB"])
+    assert_same_result(homap.infer(*args, fmap=tuple(paths), fmap_transposed=True), cli)
+    r = homap.infer(*args, fmap=(s["C"].T, s["phi_a"], s["phi_b"]), fmap_transposed=True)
+    assert_same_result(r, cli)
+    assert r.homology_map.tolist() == example["cli"]["homology_map"]
+
+
 def test_fmap_with_homap_eigenbases_matches_cli_fmap_eigen(example, spectral, tmp_path):
     """C alone: both bases are homap's Laplacian eigenbases, as `--fmap-eigen K`."""
     VA, FA, VB, FB = example["VA"], example["FA"], example["VB"], example["FB"]

@@ -157,6 +157,45 @@ def test_softmap_matches_cli_and_point_map(example, tmp_path):
     assert (r.homology_map == np.array(example["cli"]["homology_map"])).all()
 
 
+def test_softmap_transposed_matches_cli_flag(example, tmp_path):
+    face_b, bary = read_vtpm_arrays(example["vtpm"], example["FB"])
+    _, p2p_ba = cKDTree(image_positions(example, face_b, bary)).query(example["VB"])
+    nb, na = len(example["VB"]), len(example["VA"])
+    Wt = sp.csr_matrix((np.ones(nb), (p2p_ba, np.arange(nb))), shape=(na, nb))  # |V_A| x |V_B|
+    path = tmp_path / "soft_t.mtx"
+    scipy.io.mmwrite(str(path), Wt)
+    cli = cli_infer(tmp_path, "soft_t", example["A"], example["B"], "--softmap", path, "--softmap-transposed")
+    assert_same_result(homap.infer(*mesh_args(example), softmap=path, softmap_transposed=True), cli)
+    r = homap.infer(*mesh_args(example), softmap=Wt, softmap_transposed=True)
+    assert_same_result(r, cli)
+    assert r.homology_map.tolist() == example["cli"]["homology_map"]
+
+
+def test_transfer_loops_maps_classes_by_M_and_matches_cli(example, tmp_path):
+    """Images of A's basis loops lie in the classes given by the columns of M; same loops as `homap transfer`."""
+    r = homap.infer(*mesh_args(example), vtpm=example["vtpm"])
+    images = homap.transfer_loops(*mesh_args(example), r, r.basis_a)
+    assert len(images) == len(r.basis_a)
+    for j, loop in enumerate(images):
+        h = homap.homology_coordinates(example["VB"], example["FB"], r.basis_b, loop)
+        assert h.tolist() == r.homology_map[:, j].tolist()
+    (tmp_path / "result.json").write_text(__import__("json").dumps(r.to_dict()))
+    loops_file = tmp_path / "loops_a.txt"
+    loops_file.write_text("".join(" ".join(map(str, l)) + "\n" for l in r.basis_a))
+    p = run_cli("transfer", tmp_path / "result.json", example["A"], example["B"], "--loops", loops_file,
+                "-o", tmp_path / "on_b.txt")
+    assert p.returncode == 0, p.stderr
+    cli_loops = [list(map(int, line.split())) for line in (tmp_path / "on_b.txt").read_text().splitlines()
+                 if line.strip() and not line.startswith("#")]
+    assert cli_loops == [l.tolist() for l in images]
+    # Null-homologous loops map to empty loops; bad inputs are named.
+    assert homap.transfer_loops(*mesh_args(example), r, [example["FA"][0]])[0].size == 0  # a face boundary
+    with pytest.raises(ValueError, match="result"):
+        homap.transfer_loops(*mesh_args(example), {"basis_a": []}, r.basis_a)
+    with pytest.raises(ValueError, match="loops_on_a"):
+        homap.transfer_loops(*mesh_args(example), r, [[0, len(example["VA"])]])
+
+
 @pytest.mark.parametrize("options,cli_options", [
     (dict(objective="integral"), ["--objective", "integral"]),
     (dict(metric="hodge"), ["--metric", "hodge"]),
