@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "common/numbers.h"
 #include "homap/error.h"
 
 namespace homap::io_detail {
@@ -65,22 +66,8 @@ class Tokens {
   size_t pos_ = 0;
 };
 
-/// Whole-token number parsing; false when the token is not exactly one number.
-inline bool parse_double(std::string_view token, double& value) {
-  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (ec == std::errc::result_out_of_range) {  // overflow/underflow: keep the sign, report as non-finite later
-    value = (token.front() == '-' ? -1 : 1) * HUGE_VAL;
-    return ptr == token.data() + token.size();
-  }
-  return ec == std::errc() && ptr == token.data() + token.size();
-}
-
-inline bool parse_integer(std::string_view token, long long& value) {
-  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  return ec == std::errc() && ptr == token.data() + token.size();
-}
+using common::parse_double;  // whole-token number parsing (src/common/numbers.h)
+using common::parse_integer;
 
 inline std::string quoted(std::string_view token) {
   constexpr size_t max = 40;

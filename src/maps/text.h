@@ -1,12 +1,12 @@
 #pragma once
 // Line-numbered tokenizing of the small text formats of input maps (private to the maps stage).
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "common/numbers.h"
 #include "homap/error.h"
 #include "homap/surface.h"
 
@@ -51,18 +51,14 @@ class TextLines {
   }
   long long integer(std::string_view token, const char* what) const {
     long long value = 0;
-    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-    if (ec != std::errc() || end != token.data() + token.size())
+    if (!common::parse_integer(token, value))
       fail(std::string(what) + " '" + std::string(token) + "' is not an integer");
     return value;
   }
   double real(std::string_view token, const char* what) const {
-    // strtod (not from_chars) to accept "inf"/"nan" spellings and report them as non-finite below.
-    const std::string s(token);
-    char* end = nullptr;
-    const double value = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size()) fail(std::string(what) + " '" + s + "' is not a number");
-    if (!std::isfinite(value)) fail(std::string(what) + " '" + s + "' is not finite");
+    double value = 0;  // "inf"/"nan" and overflow parse, and are reported as non-finite
+    if (!common::parse_double(token, value)) fail(std::string(what) + " '" + std::string(token) + "' is not a number");
+    if (!std::isfinite(value)) fail(std::string(what) + " '" + std::string(token) + "' is not finite");
     return value;
   }
   /// An index in [lo, n) (lo = -1 admits "none").

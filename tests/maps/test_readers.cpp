@@ -104,6 +104,8 @@ TEST(Vtpm, Errors) {
   expect_input_error([&] { read_vtpm(kData + "index_range.vtpm", s, s); }, {"index_range.vtpm:7:", "9 is out of range"});
   expect_input_error([&] { read_vtpm(kData + "not_edge.vtpm", s, s); }, {"not_edge.vtpm:5:", "(1, 8) is not an edge of B"});
   expect_input_error([&] { read_vtpm(kData + "nonfinite.vtpm", s, s); }, {"nonfinite.vtpm:8:", "not finite"});
+  expect_input_error([&] { read_vtpm(kData + "overflow.vtpm", s, s); }, {"overflow.vtpm:8:", "'1e999' is not finite"});
+  expect_input_error([&] { read_vtpm(kData + "not_number.vtpm", s, s); }, {"not_number.vtpm:8:", "'0.5x' is not a number"});
   expect_input_error([&] { read_vtpm(kData + "far.vtpm", s, s); }, {"far.vtpm:9:", "outside the triangle"});
   expect_input_error([&] { read_vtpm(kData + "bad_none.vtpm", s, s); }, {"bad_none.vtpm:4:", "-1 -1 0 0"});
   expect_input_error([&] { read_vtpm(kData + "tokens.vtpm", s, s); }, {"tokens.vtpm:10:", "expected 4 values"});
