@@ -171,6 +171,23 @@ def test_softmap_transposed_matches_cli_flag(example, tmp_path):
     assert r.homology_map.tolist() == example["cli"]["homology_map"]
 
 
+def test_landmarks_at_one_end_are_uninformative_and_the_cli_warns(example, tmp_path):
+    """Landmarks clustered at one end of the chain see no handle: every column of C rounds to 0."""
+    VA, VB = example["VA"], example["VB"]
+    ia = np.argsort(VA[:, 0])[:40]
+    _, ib = cKDTree(VB).query(VA[ia])
+    r = homap.infer(*mesh_args(example), landmarks=(ia, ib))
+    assert r.uninformative_columns == [0, 1, 2, 3]
+    assert (r.cohomology_map @ r.intersection_form_a @ r.cohomology_map.T == r.intersection_form_b).all()
+    pairs = tmp_path / "pairs.txt"
+    pairs.write_text("".join(f"{a} {b}\n" for a, b in zip(ia, ib)))
+    p = run_cli("infer", example["A"], example["B"], "--landmark-pairs", pairs, "-o", tmp_path / "r.json")
+    assert p.returncode == 0, p.stderr
+    assert "carries no information about A's cohomology class(es) 0, 1, 2, 3" in p.stderr
+    # A good map: nothing flagged, no warning.
+    assert homap.infer(*mesh_args(example), vtpm=example["vtpm"]).uninformative_columns == []
+
+
 def test_transfer_loops_maps_classes_by_M_and_matches_cli(example, tmp_path):
     """Images of A's basis loops lie in the classes given by the columns of M; same loops as `homap transfer`."""
     r = homap.infer(*mesh_args(example), vtpm=example["vtpm"])
