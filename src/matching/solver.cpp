@@ -32,6 +32,7 @@ constexpr double kGrace = 0.02;       // seconds past the limit the fallback's l
 constexpr size_t kPairList = 32;      // list entries per column that the pair bound combines
 constexpr double kPairSlack = 1.0;    // pair bound only where the column bound leaves this slack (units of s)
 constexpr int kPairOthersAll = 12;    // up to this many free columns, every column's budget uses pairs
+constexpr long long kPauseNodes = 500;  // search nodes before a hard instance's first heuristics pause
 constexpr size_t kNeighbourhoods = 3000;  // subsets of columns re-solved per size and pass (then sampled)
 
 struct Candidates {
@@ -131,7 +132,10 @@ class Solver {
     const double base = timed_out_ ? std::min(columns, best_->objective) : root_bound(root, best_->objective);
     lower_ = std::min(base, best_->objective);
     const bool hard = !timed_out_ && best_->objective - base > kPairSlack * s_;
-    if (hard) pause_at_ = 0.05 * opt_.time_limit;
+    if (hard) {
+      pause_nodes_ = kPauseNodes;
+      pause_at_ = 0.25 * opt_.time_limit;
+    }
     bool optimum_proven = false;
     bool runner_up_proven = false;
     for (double slack = s_ / 4; !timed_out_;) {
@@ -193,7 +197,10 @@ class Solver {
   double enum_seconds_ = 0;      // time spent in completed enumerations (with sorting)
   long long enum_visits_ = 0;    // their visits
   double level_ = kInf, lower_ = 0;
-  double pause_at_ = kInf;       // when the search next yields to improve_incumbent()
+  // The search next yields to improve_incumbent() after pause_nodes_ nodes (reproducible) or, on slow
+  // instances, at pause_at_ seconds.
+  double pause_at_ = kInf;
+  long long pause_nodes_ = LLONG_MAX;
   int pauses_ = 0;
   std::optional<Solution> best_, second_;
 
@@ -217,17 +224,18 @@ class Solver {
     const double t = elapsed();
     if (t > opt_.time_limit && !ignore_limit_) timed_out_ = true;
     if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
-    if (!timed_out_ && t > pause_at_ && !optimum_proven_) improve_incumbent();
+    if (!timed_out_ && (t > pause_at_ || nodes_ >= pause_nodes_) && !optimum_proven_) improve_incumbent();
     report_progress(false);
     return timed_out_;
   }
 
-  /// On a hard instance that slack deepening has not closed by pause_at_, works on the incumbent from
-  /// inside the search (which then continues where it was, with a threshold that can only have dropped):
-  /// a narrow beam and neighbourhood search at 5 % of the time limit (until 25 %), wider beams at 35 % (until
-  /// 65 %).
+  /// On a hard instance that slack deepening has not closed after kPauseNodes nodes (or 25 % of the time
+  /// limit), works on the incumbent from inside the search, which then continues where it was with a
+  /// threshold that can only have dropped: a narrow beam and neighbourhood search, then after 10x the nodes
+  /// (or at 50 %) wider beams. Triggering by node count keeps proven runs reproducible across machines.
   void improve_incumbent() {
     pause_at_ = kInf;
+    pause_nodes_ = LLONG_MAX;
     // The beams start from a fresh root: the search's root lists depend on how far it got, and the
     // heuristics should not (the same instance gives the same incumbents).
     const Node root = fresh_root();
@@ -241,14 +249,15 @@ class Solver {
 
 
   void run_heuristics(const Node& root, bool first) {
-    const double limit = opt_.time_limit;
+    const double limit = opt_.time_limit, now = elapsed();
     if (first) {
-      beam_search(root, 8, 12, 0.2 * limit);
-      improve_by_neighbourhoods(0.25 * limit);
-      pause_at_ = 0.35 * limit;
+      beam_search(root, 8, 12, now + 0.15 * limit);
+      improve_by_neighbourhoods(now + 0.2 * limit);
+      pause_nodes_ = nodes_ + 10 * kPauseNodes;
+      pause_at_ = std::max(0.5 * limit, elapsed());
     } else {
-      for (size_t width : {32, 128}) beam_search(root, width, 12, 0.6 * limit);
-      improve_by_neighbourhoods(0.65 * limit);
+      for (size_t width : {32, 128}) beam_search(root, width, 12, now + 0.25 * limit);
+      improve_by_neighbourhoods(now + 0.3 * limit);
     }
   }
 
