@@ -410,6 +410,27 @@ TEST(Matching, ProgressCallbackAndDeterminism) {
   }
 }
 
+// A hard instance (root gap > s, proof after thousands of nodes) runs the beam and neighbourhood heuristics from
+// inside the search; they are triggered by node counts, so two runs take the same path.
+TEST(Matching, HeuristicsKeepHardProofsReproducible) {
+  const unsigned long long seed = 7919ull * 3 + 2600;  // the benchmark's g = 3, σ = 0.6, first instance
+  std::mt19937_64 rng(seed);
+  const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
+  const auto inst = planted_matching_instance(3, 0.6, condition, true, seed);
+  MatchingOptions options;
+  options.time_limit = 30;
+  options.runner_up = false;
+  const MatchingResult a = solve_symplectic_matching(inst.problem, options);
+  const MatchingResult b = solve_symplectic_matching(inst.problem, options);
+  ASSERT_EQ(a.status, MatchingStatus::Optimal);
+  EXPECT_GT(a.nodes, 1000);  // long enough for the heuristics to have run
+  EXPECT_GT(a.first_incumbent_objective, a.objective + a.unit);  // a hard instance: the dive was far off
+  EXPECT_EQ(a.cohomology_map, b.cohomology_map);
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_EQ(a.objective, b.objective);
+  EXPECT_LE(a.objective, matching_objective(inst.problem, inst.planted) + 1e-9);
+}
+
 TEST(Matching, RunnerUpOffProvesOnlyTheOptimum) {
   const auto inst = planted_matching_instance(3, 0.2, 30, false, 4);
   MatchingOptions options;
