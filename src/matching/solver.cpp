@@ -73,7 +73,7 @@ class Solver {
  public:
   Solver(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C, const MatrixXl& K, const MatrixXl& T,
          const MatchingOptions& options)
-      : n_(static_cast<int>(G.rows())), G_(G), C_(C), K_(K), T_(T), Kt_(K.transpose()), opt_(options) {
+      : n_(static_cast<int>(G.rows())), G_(G), C_(C), K_(K), T_(T), opt_(options) {
     Eigen::LLT<Eigen::MatrixXd> llt(G_);
     double logdet = 0;
     for (int i = 0; i < n_; ++i) logdet += 2 * std::log(llt.matrixL()(i, i));
@@ -184,13 +184,13 @@ class Solver {
 
   int n_;
   Eigen::MatrixXd G_, C_;
-  MatrixXl K_, T_, Kt_, Tinv_;
+  MatrixXl K_, T_, Tinv_;
   std::vector<VectorXl> right_dirs_, left_dirs_;  // transvection directions (see for_each_transvection)
   MatchingOptions opt_;
   double s_ = 1, ru_gap_ = 0;
   std::chrono::steady_clock::time_point start_;
   double last_progress_ = 0;
-  long long ticks_ = 0, nodes_ = 0;
+  long long nodes_ = 0;
   bool timed_out_ = false, dive_ = false, ignore_limit_ = false, found_ = false, optimum_proven_ = false;
   bool improving_ = false;       // neighbourhood search: only strictly better matrices count
   double proven_at_ = 0;
@@ -220,7 +220,6 @@ class Solver {
   /// The dive obeys it too: the symplectic fallback guarantees an incumbent.
   bool tick() {
     if (timed_out_) return true;
-    ++ticks_;
     const double t = elapsed();
     if (t > opt_.time_limit && !ignore_limit_) timed_out_ = true;
     if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
