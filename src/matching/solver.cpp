@@ -306,12 +306,38 @@ class Solver {
     return multiply(M.transpose(), KM) == T_;
   }
 
+  /// Σ_l a[l] b[l] in 64-bit arithmetic, or nullopt on overflow or beyond ±2^62 (the hot loops of list
+  /// filtering; callers fall back to 128 bits).
+  std::optional<i64> dot64(const i64* a, const i64* b) const {
+    long long acc = 0;
+    for (int l = 0; l < n_; ++l) {
+      long long p;
+      if (__builtin_mul_overflow(a[l], b[l], &p) || __builtin_add_overflow(acc, p, &acc)) return std::nullopt;
+    }
+    if (acc >= (i64{1} << 62) || acc <= -(i64{1} << 62)) return std::nullopt;
+    return acc;
+  }
+
+  /// Σ_l a[l] b[l] == t exactly (a value too large to store is simply not t).
+  bool dot_equals(const i64* a, const i64* b, i64 t) const {
+    if (const auto fast = dot64(a, b)) return *fast == t;
+    i128 v = 0;
+    for (int l = 0; l < n_; ++l) v += static_cast<i128>(a[l]) * b[l];
+    return v == t;
+  }
+
   bool admissible(const MatrixXl& KB, const i64* z) const {
     i64 g = 0;
     for (Eigen::Index k = 0; k < KB.cols(); ++k) {
-      i128 w = 0;
-      for (int l = 0; l < n_; ++l) w += static_cast<i128>(z[l]) * KB(l, k);
-      g = gcd_abs(g, narrow(w));
+      i64 wk;
+      if (const auto fast = dot64(z, KB.col(k).data())) {
+        wk = *fast;
+      } else {
+        i128 w = 0;
+        for (int l = 0; l < n_; ++l) w += static_cast<i128>(z[l]) * KB(l, k);
+        wk = narrow(w);
+      }
+      g = gcd_abs(g, wk);
       if (g == 1) return true;
     }
     return false;
@@ -322,6 +348,9 @@ class Solver {
     for (int l = 0; l < n_; ++l) v += static_cast<i128>(kz(l)) * z[l];
     return narrow(v);
   }
+
+  /// zᵀ K z' == t with kz = Kᵀ z.
+  bool pairs_to(const VectorXl& kz, const i64* z, i64 t) const { return dot_equals(kz.data(), z, t); }
 
   // ---- incumbents ---------------------------------------------------------------------------------------
 
@@ -819,7 +848,7 @@ class Solver {
       const size_t scan = std::min(ck.size(), kScreenScan);
       double lb = scan < ck.size() ? ck.cost[scan] : ck.frontier;
       for (size_t q = 0; q < scan; ++q)
-        if (pairing(kz, ck.point(q, n_)) == t) {
+        if (pairs_to(kz, ck.point(q, n_), t)) {
           lb = ck.cost[q];
           break;
         }
@@ -872,9 +901,7 @@ class Solver {
           const i64* ka = kpoints[i].data() + a * n_;
           for (size_t b = 0; b < len[k] && ci.cost[a] + ck.cost[b] < best; ++b) {
             const i64* zb = ck.point(b, n_);
-            i128 v = 0;
-            for (int l = 0; l < n_; ++l) v += static_cast<i128>(ka[l]) * zb[l];
-            if (v == t) {
+            if (dot_equals(ka, zb, t)) {
               best = ci.cost[a] + ck.cost[b];
               break;
             }
@@ -978,7 +1005,7 @@ class Solver {
       for (int l = 0; l < n_; ++l) nc.z0(l) = narrow(static_cast<i128>(ck.z0(l)) + static_cast<i128>(lift) * Bx(l));
       for (size_t q = 0; q < ck.size(); ++q) {
         const i64* zq = ck.point(q, n_);
-        if (pairing(kz, zq) != t || !admissible(child.KB, zq)) continue;
+        if (!pairs_to(kz, zq, t) || !admissible(child.KB, zq)) continue;
         nc.cost.push_back(ck.cost[q]);
         nc.points.insert(nc.points.end(), zq, zq + n_);
       }
