@@ -246,7 +246,6 @@ class Solver {
     }
   }
 
-
   void run_heuristics(const Node& root, bool first) {
     const double limit = opt_.time_limit, now = elapsed();
     if (first) {
@@ -318,36 +317,38 @@ class Solver {
     return acc;
   }
 
+  /// Σ_l a[l] b[l] exactly.
+  i128 dot128(const i64* a, const i64* b) const {
+    i128 v = 0;
+    for (int l = 0; l < n_; ++l) v += static_cast<i128>(a[l]) * b[l];
+    return v;
+  }
+
   /// Σ_l a[l] b[l] == t exactly (a value too large to store is simply not t).
   bool dot_equals(const i64* a, const i64* b, i64 t) const {
     if (const auto fast = dot64(a, b)) return *fast == t;
-    i128 v = 0;
-    for (int l = 0; l < n_; ++l) v += static_cast<i128>(a[l]) * b[l];
-    return v == t;
+    return dot128(a, b) == t;
+  }
+
+  /// Kᵀ z, so that zᵀ K z' = (Kᵀ z) · z'.
+  VectorXl pairing_vector(const i64* z) const {
+    VectorXl kz(n_);
+    for (int l = 0; l < n_; ++l) kz(l) = narrow(dot128(z, K_.col(l).data()));
+    return kz;
   }
 
   bool admissible(const MatrixXl& KB, const i64* z) const {
     i64 g = 0;
     for (Eigen::Index k = 0; k < KB.cols(); ++k) {
-      i64 wk;
-      if (const auto fast = dot64(z, KB.col(k).data())) {
-        wk = *fast;
-      } else {
-        i128 w = 0;
-        for (int l = 0; l < n_; ++l) w += static_cast<i128>(z[l]) * KB(l, k);
-        wk = narrow(w);
-      }
-      g = gcd_abs(g, wk);
+      const i64* column = KB.col(k).data();
+      const auto fast = dot64(z, column);
+      g = gcd_abs(g, fast ? *fast : narrow(dot128(z, column)));
       if (g == 1) return true;
     }
     return false;
   }
 
-  i64 pairing(const VectorXl& kz, const i64* z) const {  // zᵀ K z' with kz = Kᵀ z
-    i128 v = 0;
-    for (int l = 0; l < n_; ++l) v += static_cast<i128>(kz(l)) * z[l];
-    return narrow(v);
-  }
+  i64 pairing(const VectorXl& kz, const i64* z) const { return narrow(dot128(kz.data(), z)); }  // zᵀ K z', kz = Kᵀ z
 
   /// zᵀ K z' == t with kz = Kᵀ z.
   bool pairs_to(const VectorXl& kz, const i64* z, i64 t) const { return dot_equals(kz.data(), z, t); }
@@ -832,12 +833,7 @@ class Solver {
   double screen(const Node& node, int p, size_t e, double thr, std::vector<double>* lower = nullptr) const {
     const Candidates& cp = node.cand[p];
     const i64* z = cp.point(e, n_);
-    VectorXl kz(n_);
-    for (int l = 0; l < n_; ++l) {
-      i128 v = 0;
-      for (int a = 0; a < n_; ++a) v += static_cast<i128>(z[a]) * K_(a, l);
-      kz(l) = narrow(v);
-    }
+    const VectorXl kz = pairing_vector(z);
     double bound = node.cost + cp.cost[e];
     for (size_t k = 0; k < node.free.size(); ++k) {
       if (static_cast<int>(k) == p) continue;
@@ -883,12 +879,8 @@ class Solver {
       beyond[i] = len[i] < c.size() ? c.cost[len[i]] : c.frontier;
       kpoints[i].resize(len[i] * n_);
       for (size_t e = 0; e < len[i]; ++e) {
-        const i64* z = c.point(e, n_);
-        for (int l = 0; l < n_; ++l) {
-          i128 v = 0;
-          for (int a = 0; a < n_; ++a) v += static_cast<i128>(z[a]) * K_(a, l);
-          kpoints[i][e * n_ + l] = narrow(v);
-        }
+        const VectorXl kz = pairing_vector(c.point(e, n_));
+        std::copy(kz.data(), kz.data() + n_, kpoints[i].data() + e * n_);
       }
     }
     out.P = Eigen::MatrixXd::Zero(r, r);
@@ -915,37 +907,32 @@ class Solver {
     return true;
   }
 
+  /// ½ max derangement of P without row and column `skip`; with `lower`, each entry is raised to
+  /// lower[a] + lower[b] (both columns' bounds in a child).
+  static double half_derangement_without(const Eigen::MatrixXd& P, int skip, const std::vector<double>* lower) {
+    const int r = static_cast<int>(P.rows());
+    Eigen::MatrixXd Q(r - 1, r - 1);
+    for (int a = 0, qa = 0; a < r; ++a) {
+      if (a == skip) continue;
+      for (int b = 0, qb = 0; b < r; ++b)
+        if (b != skip) Q(qa, qb++) = lower && a != b ? std::max(P(a, b), (*lower)[a] + (*lower)[b]) : P(a, b);
+      ++qa;
+    }
+    return 0.5 * max_derangement_weight(Q);
+  }
+
   /// Lower bound of Σ_{k≠i} f_k: the column bounds, or half the max derangement of P without column i
   /// (computed once per column on demand: r of them cost O(r⁴)).
   double pair_others(const Node& node, double total, PairBounds& pb, int i) const {
     const double columns = total - node.cost - node.cand[i].lower();
-    const int r = static_cast<int>(node.free.size());
-    if (r - 1 < 2) return columns;
-    if (std::isnan(pb.other[i])) {
-      Eigen::MatrixXd Q(r - 1, r - 1);
-      for (int a = 0, qa = 0; a < r; ++a) {
-        if (a == i) continue;
-        for (int b = 0, qb = 0; b < r; ++b)
-          if (b != i) Q(qa, qb++) = pb.P(a, b);
-        ++qa;
-      }
-      pb.other[i] = 0.5 * max_derangement_weight(Q);
-    }
+    if (node.free.size() < 3) return columns;
+    if (std::isnan(pb.other[i])) pb.other[i] = half_derangement_without(pb.P, i, nullptr);
     return std::max(columns, pb.other[i]);
   }
 
   /// Pair screen for fixing free column p: W(k, l) = max(P(k, l), lower[k] + lower[l]) over k, l ≠ p.
   double pair_screen(const PairBounds& pb, int p, const std::vector<double>& lower) const {
-    const int r = static_cast<int>(lower.size());
-    if (r - 1 < 2) return 0;
-    Eigen::MatrixXd W(r - 1, r - 1);
-    for (int a = 0, qa = 0; a < r; ++a) {
-      if (a == p) continue;
-      for (int b = 0, qb = 0; b < r; ++b)
-        if (b != p) W(qa, qb++) = a == b ? 0 : std::max(pb.P(a, b), lower[a] + lower[b]);
-      ++qa;
-    }
-    return 0.5 * max_derangement_weight(W);
+    return lower.size() < 3 ? 0 : half_derangement_without(pb.P, p, &lower);
   }
 
   Node make_child(const Node& node, int p, size_t e) const {
@@ -988,12 +975,7 @@ class Solver {
     child.cost = node.cost + node.cand[p].cost[e];
     child.B = multiply(node.B, others);
     child.KB = multiply(node.KB, others);
-    VectorXl kz(n_);
-    for (int l = 0; l < n_; ++l) {
-      i128 v = 0;
-      for (int r = 0; r < n_; ++r) v += static_cast<i128>(z[r]) * K_(r, l);
-      kz(l) = narrow(v);
-    }
+    const VectorXl kz = pairing_vector(z);
     for (size_t k = 0; k < node.free.size(); ++k) {
       if (static_cast<int>(k) == p) continue;
       const Candidates& ck = node.cand[k];
