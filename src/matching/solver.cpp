@@ -41,6 +41,15 @@ struct Candidates {
   std::vector<double> cost;
   double frontier = 0;      // every admissible point of cost < frontier is listed
   long long visits = 0;     // size of the last enumeration, to scale the next cap
+  // Inherited list, filtered on demand: a child's points are the parent's points that pair to t with the
+  // new column (kz = Kᵀ z) and stay admissible. Most children are pruned after their first few points, so
+  // filtering whole parent lists up front was most of the search time. The parent outlives the child
+  // (depth first; beam levels detach first). While a source is set, frontier = cost of the next unscanned
+  // source entry (or the source's frontier once all are scanned, which also ends the source).
+  const Candidates* source = nullptr;
+  size_t cursor = 0;
+  VectorXl source_kz;
+  i64 source_t = 0;
   size_t size() const { return cost.size(); }
   double lower() const { return cost.empty() ? frontier : cost.front(); }
   const i64* point(size_t e, int n) const { return points.data() + e * n; }
@@ -575,7 +584,10 @@ class Solver {
       if (order.size() > width) order.resize(width);
       std::vector<Node> next;
       next.reserve(order.size());
-      for (size_t q : order) next.push_back(std::move(children[q].second));
+      for (size_t q : order) {
+        next.push_back(std::move(children[q].second));
+        detach(next.back());  // the parents go with this level
+      }
       level = std::move(next);
     }
   }
@@ -717,6 +729,32 @@ class Solver {
 
   /// Appends the admissible coset points with frontier <= cost < radius; false if the enumeration would
   /// visit more than cap nodes (then nothing changes).
+  /// Moves inherited points of free column i below `radius` into its list until it holds `want`.
+  void pull(Node& node, int i, double radius, size_t want) const {
+    Candidates& c = node.cand[i];
+    while (c.source && c.size() < want) {
+      const Candidates& src = *c.source;
+      if (c.cursor == src.size()) {
+        c.frontier = src.frontier;
+        c.source = nullptr;
+        break;
+      }
+      if (src.cost[c.cursor] >= radius) break;
+      const i64* z = src.point(c.cursor, n_);
+      if (pairs_to(c.source_kz, z, c.source_t) && admissible(node.KB, z)) {
+        c.cost.push_back(src.cost[c.cursor]);
+        c.points.insert(c.points.end(), z, z + n_);
+      }
+      ++c.cursor;
+      c.frontier = c.cursor < src.size() ? src.cost[c.cursor] : src.frontier;
+    }
+  }
+
+  /// Pulls every inherited point, so the node no longer refers to its parent.
+  void detach(Node& node) const {
+    for (int i = 0; i < static_cast<int>(node.free.size()); ++i) pull(node, i, kInf, SIZE_MAX);
+  }
+
   bool extend(Node& node, int i, double radius, long long cap) {
     Candidates& c = node.cand[i];
     const int j = node.free[i];
@@ -802,8 +840,10 @@ class Solver {
               long long max_cap = LLONG_MAX) {
     Candidates& c = node.cand[i];
     int splits = 0;
+    pull(node, i, radius, want);
+    if (c.source) return;  // want points below radius, or none inherited below it
+    if (c.frontier < radius && c.size() < want && !node.reduced) reduce(node);
     if (c.cost.empty() && want >= 1 && c.frontier < radius) {
-      if (!node.reduced) reduce(node);
       first_point(node, i, radius, std::min(max_cap, kBaseCap * 64));
       if (tick()) return;
     }
@@ -985,13 +1025,11 @@ class Solver {
       const i64 lift = narrow(static_cast<i128>(t) - pairing(kz, ck.z0.data()));
       nc.z0.resize(n_);
       for (int l = 0; l < n_; ++l) nc.z0(l) = narrow(static_cast<i128>(ck.z0(l)) + static_cast<i128>(lift) * Bx(l));
-      for (size_t q = 0; q < ck.size(); ++q) {
-        const i64* zq = ck.point(q, n_);
-        if (!pairs_to(kz, zq, t) || !admissible(child.KB, zq)) continue;
-        nc.cost.push_back(ck.cost[q]);
-        nc.points.insert(nc.points.end(), zq, zq + n_);
-      }
-      nc.frontier = ck.frontier;
+      nc.source = &ck;
+      nc.source_kz = kz;
+      nc.source_t = t;
+      nc.frontier = ck.size() > 0 ? ck.cost[0] : ck.frontier;
+      if (ck.size() == 0) nc.source = nullptr;
       nc.visits = ck.visits;
       child.free.push_back(jk);
       child.cand.push_back(std::move(nc));
@@ -1009,7 +1047,6 @@ class Solver {
     double total = node.cost;
     for (auto& c : node.cand) total += c.lower();
     if (total >= thr) return;
-    if (!node.reduced) reduce(node);
     for (int i = 0; i < r; ++i) {  // every column needs a candidate (else its bound is the frontier)
       Candidates& c = node.cand[i];
       if (!c.cost.empty()) continue;
@@ -1022,6 +1059,7 @@ class Solver {
       total += c.lower() - before;
       if (total >= thr) return;
     }
+    if (!node.reduced) reduce(node);
 
     if (r == 1) {  // a line of solutions: every coset point satisfies all constraints
       Candidates& c = node.cand[0];
@@ -1072,6 +1110,7 @@ class Solver {
         }
       }
       if (timed_out_) return;
+      pull(node, i, kInf, 2);  // the tie-break looks at the second point
       const double gap = c.size() >= 2 ? c.cost[1] - c.cost[0] : (c.frontier - c.lower());
       if (count < best_count || (count == best_count && gap > best_gap)) {
         p = i;
