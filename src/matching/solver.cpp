@@ -32,8 +32,13 @@ constexpr double kGrace = 0.02;       // seconds past the limit the fallback's l
 constexpr size_t kPairList = 32;      // list entries per column that the pair bound combines
 constexpr double kPairSlack = 1.0;    // pair bound only where the column bound leaves this slack (units of s)
 constexpr int kPairOthersAll = 12;    // up to this many free columns, every column's budget uses pairs
-constexpr long long kPauseNodes = 500;  // search nodes before a hard instance's first heuristics pause
-constexpr size_t kNeighbourhoods = 3000;  // subsets of columns re-solved per size and pass (then sampled)
+constexpr long long kPauseNodes = 500;  // search effort before a hard instance's first heuristics pause
+constexpr long long kTicksPerNode = 10;  // effort = nodes + clock checks / this (a node makes 4–14 checks;
+                                         // one node screening a huge list makes millions)
+constexpr size_t kNeighbourhoods = 3000;
+constexpr int kSplitColumns = 3;      // excess split from this many free columns
+constexpr double kSplitGain = 1.0;    // ... when its children count is below this fraction of one column's
+constexpr double kSplitClear = 4.0;   // ... chosen without counting one column's when listed points say so  // subsets of columns re-solved per size and pass (then sampled)
 
 struct Candidates {
   VectorXl z0;              // a point of the coset z0 + L_F
@@ -48,6 +53,7 @@ struct Candidates {
   // source entry (or the source's frontier once all are scanned, which also ends the source).
   const Candidates* source = nullptr;
   size_t cursor = 0;
+  double floor = -std::numeric_limits<double>::infinity();  // points below it belong to other branches
   VectorXl source_kz;
   i64 source_t = 0;
   size_t size() const { return cost.size(); }
@@ -206,10 +212,12 @@ class Solver {
   double enum_seconds_ = 0;      // time spent in completed enumerations (with sorting)
   long long enum_visits_ = 0;    // their visits
   double level_ = kInf, lower_ = 0;
-  // The search next yields to improve_incumbent() after pause_nodes_ nodes (reproducible) or, on slow
+  // The search next yields to improve_incumbent() after pause_nodes_ of effort (reproducible) or, on slow
   // instances, at pause_at_ seconds.
   double pause_at_ = kInf;
-  long long pause_nodes_ = LLONG_MAX;
+  long long pause_nodes_ = LLONG_MAX;  // in units of effort()
+  long long ticks_ = 0;                // tick() calls
+  long long effort() const { return nodes_ + ticks_ / kTicksPerNode; }  // deterministic, unlike the clock
   int pauses_ = 0;
   std::optional<Solution> best_, second_;
 
@@ -232,7 +240,8 @@ class Solver {
     const double t = elapsed();
     if (t > opt_.time_limit && !ignore_limit_) timed_out_ = true;
     if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
-    if (!timed_out_ && (t > pause_at_ || nodes_ >= pause_nodes_) && !optimum_proven_) improve_incumbent();
+    ++ticks_;
+    if (!timed_out_ && (t > pause_at_ || effort() >= pause_nodes_) && !optimum_proven_) improve_incumbent();
     report_progress(false);
     return timed_out_;
   }
@@ -260,7 +269,7 @@ class Solver {
     if (first) {
       beam_search(root, 8, 12, now + 0.15 * limit);
       improve_by_neighbourhoods(now + 0.2 * limit);
-      pause_nodes_ = nodes_ + 10 * kPauseNodes;
+      pause_nodes_ = effort() + 10 * kPauseNodes;
       pause_at_ = std::max(0.5 * limit, elapsed());
     } else {
       for (size_t width : {32, 128}) beam_search(root, width, 12, now + 0.25 * limit);
@@ -735,7 +744,7 @@ class Solver {
     while (c.source && c.size() < want) {
       const Candidates& src = *c.source;
       if (c.cursor == src.size()) {
-        c.frontier = src.frontier;
+        c.frontier = std::max(src.frontier, c.floor);
         c.source = nullptr;
         break;
       }
@@ -746,7 +755,7 @@ class Solver {
         c.points.insert(c.points.end(), z, z + n_);
       }
       ++c.cursor;
-      c.frontier = c.cursor < src.size() ? src.cost[c.cursor] : src.frontier;
+      c.frontier = c.cursor < src.size() ? src.cost[c.cursor] : std::max(src.frontier, c.floor);
     }
   }
 
@@ -817,7 +826,7 @@ class Solver {
         node.R, y, ball, cap,
         [&](const std::vector<i64>& a) {
           coset_point(node, i, a, z);
-          return admissible(node.KB, z.data());
+          return admissible(node.KB, z.data()) && column_cost(j, z.data()) >= c.floor;
         },
         coef, &visits, [this] { return tick(); });
     if (std::isnan(dist)) return false;
@@ -870,7 +879,8 @@ class Solver {
 
   /// Cheap bound for fixing column p := z: each other column's first compatible listed point (stored in
   /// lower[k] when given, for the pair screen).
-  double screen(const Node& node, int p, size_t e, double thr, std::vector<double>* lower = nullptr) const {
+  double screen(const Node& node, int p, size_t e, double thr, std::vector<double>* lower = nullptr,
+                const std::vector<double>* floors = nullptr) const {
     const Candidates& cp = node.cand[p];
     const i64* z = cp.point(e, n_);
     const VectorXl kz = pairing_vector(z);
@@ -879,11 +889,13 @@ class Solver {
       if (static_cast<int>(k) == p) continue;
       const Candidates& ck = node.cand[k];
       const i64 t = T_(node.free[p], node.free[k]);
-      // The first compatible listed point, scanning at most kScreenScan entries (sorted, so the entry after
-      // the scanned ones bounds any compatible point further down).
-      const size_t scan = std::min(ck.size(), kScreenScan);
-      double lb = scan < ck.size() ? ck.cost[scan] : ck.frontier;
-      for (size_t q = 0; q < scan; ++q)
+      // The first compatible listed point at or above the floor, scanning at most kScreenScan entries
+      // (sorted, so the entry after the scanned ones bounds any compatible point further down).
+      const double floor = floors ? (*floors)[k] : -kInf;
+      const size_t first = static_cast<size_t>(std::lower_bound(ck.cost.begin(), ck.cost.end(), floor) - ck.cost.begin());
+      const size_t scan = std::min(ck.size(), first + kScreenScan);
+      double lb = std::max(floor, scan < ck.size() ? ck.cost[scan] : ck.frontier);
+      for (size_t q = first; q < scan; ++q)
         if (pairs_to(kz, ck.point(q, n_), t)) {
           lb = ck.cost[q];
           break;
@@ -975,7 +987,9 @@ class Solver {
     return lower.size() < 3 ? 0 : half_derangement_without(pb.P, p, &lower);
   }
 
-  Node make_child(const Node& node, int p, size_t e) const {
+  /// The node with free column p fixed to its e-th candidate; `floors` (per free column) raise the children's
+  /// floors (excess split).
+  Node make_child(const Node& node, int p, size_t e, const std::vector<double>* floors = nullptr) const {
     const int d = static_cast<int>(node.B.cols());
     const i64* z = node.cand[p].point(e, n_);
     // w = zᵀ K B has gcd 1 (admissibility); Euclid by unimodular column operations V gives wᵀV = ±e_a.
@@ -1025,11 +1039,17 @@ class Solver {
       const i64 lift = narrow(static_cast<i128>(t) - pairing(kz, ck.z0.data()));
       nc.z0.resize(n_);
       for (int l = 0; l < n_; ++l) nc.z0(l) = narrow(static_cast<i128>(ck.z0(l)) + static_cast<i128>(lift) * Bx(l));
+      nc.floor = floors ? std::max(ck.floor, (*floors)[k]) : ck.floor;
       nc.source = &ck;
       nc.source_kz = kz;
       nc.source_t = t;
-      nc.frontier = ck.size() > 0 ? ck.cost[0] : ck.frontier;
-      if (ck.size() == 0) nc.source = nullptr;
+      nc.cursor = static_cast<size_t>(std::lower_bound(ck.cost.begin(), ck.cost.end(), nc.floor) - ck.cost.begin());
+      if (nc.cursor < ck.size()) {
+        nc.frontier = ck.cost[nc.cursor];
+      } else {
+        nc.frontier = std::max(ck.frontier, nc.floor);
+        nc.source = nullptr;
+      }
       nc.visits = ck.visits;
       child.free.push_back(jk);
       child.cand.push_back(std::move(nc));
@@ -1091,23 +1111,57 @@ class Solver {
       return total - node.cost - node.cand[i].lower();
     };
 
-    // Branching column: fewest candidates within its budget (forced columns first), ties → most confident.
+    // Candidates of column i below `budget`; if the list is incomplete, extrapolated by the ball volume
+    // ~ radius^{d/2} (plus 1e6 when ranking columns, so complete ones come first).
+    auto count_below = [&](int i, double budget, double incomplete) {
+      const Candidates& c = node.cand[i];
+      double count = static_cast<double>(std::lower_bound(c.cost.begin(), c.cost.end(), budget) - c.cost.begin());
+      if (c.frontier < budget) {
+        const double d = static_cast<double>(node.B.cols());
+        count = incomplete + (count + 1) * std::pow(budget / std::max(c.frontier, 1e-12 * s_), d / 2);
+      }
+      return count;
+    };
+    std::vector<double> budgets(r, kInf);  // thr − cost − (bound of the other columns)
+    if (!dive_)
+      for (int i = 0; i < r; ++i) budgets[i] = thr - node.cost - others(i, false);
+
+    // Excess split: with L_k the column bounds and S = thr − cost − Σ L_k, the column q of least excess
+    // x = f_q − L_q in a completion below thr has x < S / r, and every other column k has f_k >= L_k + x
+    // (its floor in the child). Branching over q and its points of excess < S / r covers every completion
+    // and enumerates r small balls instead of one large one (a column's ball grows like its budget^{d/2}).
+    // Single-column branching is only counted exactly (full budgets enumerated) when it might compete.
+    bool split = false;
+    double excess = 0, split_count = kInf;
+    if (!dive_ && r >= kSplitColumns) {
+      double columns = node.cost;
+      for (const auto& c : node.cand) columns += c.lower();
+      excess = (thr - columns) / r;
+      split_count = 0;
+      double single = kInf;  // estimated from the lists as they are
+      for (int i = 0; i < r; ++i) {
+        const double budget = std::min(budgets[i], node.cand[i].lower() + excess);
+        ensure(node, i, budget, SIZE_MAX, 2, kBaseCap);
+        if (timed_out_) return;
+        split_count += count_below(i, budget, 1e6);
+        single = std::min(single, count_below(i, budgets[i], 0));
+      }
+      split = single >= kSplitClear * split_count;
+    }
+
+    // Otherwise the branching column: fewest candidates within its budget (forced columns first), ties →
+    // most confident; the split still wins if its children count is lower.
     int p = 0;
     double best_count = kInf, best_gap = -kInf;
-    for (int i = 0; i < r; ++i) {
+    for (int i = 0; i < r && !split; ++i) {
       Candidates& c = node.cand[i];
       double count;
       if (dive_) {
         ensure(node, i, kInf, 2, 2, kBaseCap * 4);  // a second entry only ranks columns: capped
         count = 0;
       } else {
-        const double budget = thr - node.cost - others(i, false);
-        ensure(node, i, budget, SIZE_MAX, 2, kBaseCap);
-        count = static_cast<double>(std::lower_bound(c.cost.begin(), c.cost.end(), budget) - c.cost.begin());
-        if (c.frontier < budget) {  // incomplete: extrapolate by the ball volume ~ radius^{d/2}
-          const double d = static_cast<double>(node.B.cols());
-          count = 1e6 + (count + 1) * std::pow(budget / std::max(c.frontier, 1e-12 * s_), d / 2);
-        }
+        ensure(node, i, budgets[i], SIZE_MAX, 2, kBaseCap);
+        count = count_below(i, budgets[i], 1e6);
       }
       if (timed_out_) return;
       pull(node, i, kInf, 2);  // the tie-break looks at the second point
@@ -1118,33 +1172,68 @@ class Solver {
         best_gap = gap;
       }
     }
+    split = split || split_count < kSplitGain * best_count;
 
-    Candidates& cp = node.cand[p];
-    const double rest = others(p, true);
-    if (dive_)
-      ensure(node, p, kInf, kDiveWidth, 2, kBaseCap * 4);
-    else
-      ensure(node, p, thr - node.cost - rest);
-    if (timed_out_) return;
-    const size_t limit = dive_ ? std::min<size_t>(kDiveWidth, cp.size()) : cp.size();
-    std::vector<std::pair<double, size_t>> children;
+    struct Child {
+      double bound;
+      int column;
+      bool split;  // column has the least excess (the others get floors)
+      size_t entry;
+    };
+    std::vector<Child> children;
     std::vector<double> lower(r, 0);
-    for (size_t e = 0; e < limit; ++e) {
-      if (node.cost + cp.cost[e] + rest >= thr) break;
-      double b = screen(node, p, e, thr, pairs ? &lower : nullptr);
-      if (pairs && b < thr) b = std::max(b, node.cost + cp.cost[e] + pair_screen(pb, p, lower));
-      if (b < thr) children.emplace_back(b, e);
-      if (tick()) return;
+    // Floors of the other columns when column q, the one of least excess, takes its e-th point.
+    auto split_floors = [&](int q, size_t e) {
+      std::vector<double> f(r, -kInf);
+      const double x = node.cand[q].cost[e] - node.cand[q].lower();
+      for (int k = 0; k < r; ++k)
+        if (k != q) f[k] = node.cand[k].lower() + x;
+      return f;
+    };
+    if (!split) {
+      Candidates& cp = node.cand[p];
+      const double rest = others(p, true);
+      if (dive_)
+        ensure(node, p, kInf, kDiveWidth, 2, kBaseCap * 4);
+      else
+        ensure(node, p, thr - node.cost - rest);
+      if (timed_out_) return;
+      const size_t limit = dive_ ? std::min<size_t>(kDiveWidth, cp.size()) : cp.size();
+      for (size_t e = 0; e < limit; ++e) {
+        const double now = threshold();  // drops when a heuristic or a sibling finds a better matrix
+        if (node.cost + cp.cost[e] + rest >= now) break;
+        double b = screen(node, p, e, now, pairs ? &lower : nullptr);
+        if (pairs && b < now) b = std::max(b, node.cost + cp.cost[e] + pair_screen(pb, p, lower));
+        if (b < now) children.push_back({b, p, false, e});
+        if (tick()) return;
+      }
+    } else {
+      for (int q = 0; q < r; ++q) {
+        Candidates& cq = node.cand[q];
+        ensure(node, q, std::min(budgets[q], cq.lower() + excess));
+        if (timed_out_) return;
+        for (size_t e = 0; e < cq.size(); ++e) {
+          const double now = threshold(), drop = thr - now;
+          if (cq.cost[e] >= std::min(budgets[q] - drop, cq.lower() + excess - drop / r)) break;
+          const std::vector<double> f = split_floors(q, e);
+          double bound = screen(node, q, e, now, pairs ? &lower : nullptr, &f);
+          if (pairs && bound < now) bound = std::max(bound, node.cost + cq.cost[e] + pair_screen(pb, q, lower));
+          if (bound < now) children.push_back({bound, q, true, e});
+          if (tick()) return;
+        }
+      }
     }
     std::stable_sort(children.begin(), children.end(),
-                     [](const auto& x, const auto& y) { return x.first < y.first; });
-    for (const auto& [b, e] : children) {
-      if (b >= threshold()) continue;
-      Node child = make_child(node, p, e);
+                     [](const Child& x, const Child& y) { return x.bound < y.bound; });
+    for (const Child& ch : children) {
+      if (ch.bound >= threshold()) continue;
+      const std::vector<double> f = ch.split ? split_floors(ch.column, ch.entry) : std::vector<double>();
+      Node child = make_child(node, ch.column, ch.entry, ch.split ? &f : nullptr);
       search(child);
       if (timed_out_ || (dive_ && found_)) return;
     }
   }
+
 };
 
 SolverOutput solve_exact(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C, const MatrixXl& K, const MatrixXl& T,

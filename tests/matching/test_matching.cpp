@@ -423,7 +423,7 @@ TEST(Matching, HeuristicsKeepHardProofsReproducible) {
   const MatchingResult a = solve_symplectic_matching(inst.problem, options);
   const MatchingResult b = solve_symplectic_matching(inst.problem, options);
   ASSERT_EQ(a.status, MatchingStatus::Optimal);
-  EXPECT_GT(a.nodes, 1000);  // long enough for the heuristics to have run
+  EXPECT_GT(a.nodes, 500);  // past the first heuristics pause (500 units of effort, at least as many nodes)
   EXPECT_GT(a.first_incumbent_objective, a.objective + a.unit);  // a hard instance: the dive was far off
   EXPECT_EQ(a.cohomology_map, b.cohomology_map);
   EXPECT_EQ(a.nodes, b.nodes);
