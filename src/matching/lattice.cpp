@@ -121,7 +121,7 @@ void lll_reduce(MatrixXl& B, const Eigen::MatrixXd& G, double delta) {
 }
 
 bool enumerate_ball(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, double radius, long long max_visits,
-                    const std::function<void(const std::vector<i64>&)>& emit, long long* visits_out,
+                    const std::function<void(const std::vector<i64>&, double)>& emit, long long* visits_out,
                     const std::function<bool()>& stop) {
   const int d = static_cast<int>(R.rows());
   long long visits = 0;
@@ -160,7 +160,7 @@ bool enumerate_ball(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, doub
     const double t = R(i, i) * (static_cast<double>(y[i]) - center[i]);
     partial[i] = partial[i + 1] + t * t;
     if (i == 0) {
-      emit(y);
+      emit(y, partial[0]);
       ++y[0];
       continue;
     }

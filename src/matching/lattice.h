@@ -30,11 +30,11 @@ std::optional<MatrixXl> unimodular_inverse(const MatrixXl& A);
 /// LLL-reduces the columns of B (an integer basis) in the metric xᵀ G x (delta in (1/4, 1)).
 void lll_reduce(MatrixXl& B, const Eigen::MatrixXd& G, double delta = 0.99);
 
-/// Calls emit(y) for every integer y with (y − y*)ᵀ RᵀR (y − y*) <= radius (R upper triangular, positive
-/// diagonal). Stops and returns false once more than max_visits search nodes were visited, or once `stop`
+/// Calls emit(y, q) for every integer y with q = (y − y*)ᵀ RᵀR (y − y*) <= radius (R upper triangular, positive
+/// diagonal; q as accumulated by the search, up to rounding). Stops and returns false once more than max_visits search nodes were visited, or once `stop`
 /// (polled every 1024 visits) returns true.
 bool enumerate_ball(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, double radius, long long max_visits,
-                    const std::function<void(const std::vector<i64>&)>& emit, long long* visits = nullptr,
+                    const std::function<void(const std::vector<i64>&, double)>& emit, long long* visits = nullptr,
                     const std::function<bool()>& stop = {});
 
 /// Schnorr–Euchner search for the integer y minimizing (y − y*)ᵀ RᵀR (y − y*) among those that `accept`,

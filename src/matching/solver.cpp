@@ -13,6 +13,7 @@
 #include <numeric>
 #include <queue>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "homap/error.h"
@@ -715,15 +716,15 @@ class Solver {
     return y;
   }
 
-  /// The enumeration ball of free column i for costs below `radius`: centre y* in lattice coordinates
-  /// and squared radius (cost = residual + distance², the residual being the coset's distance from c_j).
-  std::pair<Eigen::VectorXd, double> coset_ball(const Node& node, int i, double radius) const {
+  /// The enumeration ball of free column i for costs below `radius`: centre y* in lattice coordinates,
+  /// squared radius and residual (cost = residual + distance², the residual being the coset's distance from c_j).
+  std::tuple<Eigen::VectorXd, double, double> coset_ball(const Node& node, int i, double radius) const {
     const Candidates& c = node.cand[i];
     const int j = node.free[i];
     Eigen::VectorXd y = center(node, j, c.z0);
     const Eigen::VectorXd r = C_.col(j) - c.z0.cast<double>() - node.B.cast<double>() * y;
     const double residual = std::max(0.0, r.dot(G_ * r));
-    return {std::move(y), radius - residual + 1e-9 * (std::abs(radius) + s_)};
+    return {std::move(y), radius - residual + 1e-9 * (std::abs(radius) + s_), residual};
   }
 
   /// z = z0 + B a: the coset point of free column i with lattice coordinates a.
@@ -736,8 +737,6 @@ class Solver {
     }
   }
 
-  /// Appends the admissible coset points with frontier <= cost < radius; false if the enumeration would
-  /// visit more than cap nodes (then nothing changes).
   /// Moves inherited points of free column i below `radius` into its list until it holds `want`.
   void pull(Node& node, int i, double radius, size_t want) const {
     Candidates& c = node.cand[i];
@@ -764,10 +763,15 @@ class Solver {
     for (int i = 0; i < static_cast<int>(node.free.size()); ++i) pull(node, i, kInf, SIZE_MAX);
   }
 
+  /// Appends the admissible coset points with frontier <= cost < radius; false if the enumeration would
+  /// visit more than cap nodes (then nothing changes).
   bool extend(Node& node, int i, double radius, long long cap) {
     Candidates& c = node.cand[i];
     const int j = node.free[i];
-    const auto [y, ball] = coset_ball(node, i, radius);
+    const auto [y, ball, residual] = coset_ball(node, i, radius);
+    // residual + q (q from the enumeration) is the cost up to rounding: points clearly inside the listed
+    // frontier are skipped without forming them; the others get the exact cost, as everywhere else.
+    const double margin = 1e-7 * (std::abs(radius) + s_) * (1 + static_cast<double>(c.z0.squaredNorm()));
     // Chunked flat storage: ball enumerations can emit millions of points; per-point vectors cost more to
     // allocate and free than the enumeration, and regrowing one huge vector copies hundreds of MB between
     // two deadline checks.
@@ -780,7 +784,8 @@ class Solver {
     const double started = elapsed();
     const bool complete = enumerate_ball(
         node.R, y, ball, cap,
-        [&](const std::vector<i64>& coef) {
+        [&](const std::vector<i64>& coef, double q) {
+          if (residual + q < c.frontier - margin) return;
           coset_point(node, i, coef, z);
           const double f = column_cost(j, z.data());
           if (f >= c.frontier && f < radius && admissible(node.KB, z.data())) {
@@ -819,7 +824,7 @@ class Solver {
   bool first_point(Node& node, int i, double radius, long long cap) {
     Candidates& c = node.cand[i];
     const int j = node.free[i];
-    const auto [y, ball] = coset_ball(node, i, radius);
+    const auto [y, ball, residual] = coset_ball(node, i, radius);
     std::vector<i64> z(n_), coef;
     long long visits = 0;
     const double dist = closest_point(

@@ -100,7 +100,12 @@ TEST(MatchingLattice, LllKeepsTheLatticeAndEnumerationIsComplete) {
   const Eigen::MatrixXd Qinv = Q.inverse();
   for (int i = 0; i < 3; ++i) ASSERT_LT(std::sqrt(rad * Qinv(i, i)) + std::abs(ystar(i)), 39);  // box covers ball
   long long count = 0;
-  ASSERT_TRUE(matching_detail::enumerate_ball(U, ystar, rad, 1 << 20, [&](const std::vector<i64>&) { ++count; }));
+  ASSERT_TRUE(matching_detail::enumerate_ball(U, ystar, rad, 1 << 20, [&](const std::vector<i64>& y, double q) {
+    const Eigen::Vector3d v(static_cast<double>(y[0]) - ystar(0), static_cast<double>(y[1]) - ystar(1),
+                            static_cast<double>(y[2]) - ystar(2));
+    EXPECT_NEAR(q, v.dot(Q * v), 1e-9 * (1 + rad));  // the reported squared distance
+    ++count;
+  }));
   long long brute = 0;
   for (int a = -40; a <= 40; ++a)
     for (int b = -40; b <= 40; ++b)
@@ -589,7 +594,7 @@ TEST(MatchingLattice, ClosestAcceptedPointAgreesWithBallEnumeration) {
     const double got = matching_detail::closest_point(R, ystar, std::numeric_limits<double>::infinity(), 1 << 22,
                                                       accept, best);
     double brute = std::numeric_limits<double>::infinity();
-    ASSERT_TRUE(matching_detail::enumerate_ball(R, ystar, 4 * Q.trace() + 50, 1 << 24, [&](const std::vector<i64>& y) {
+    ASSERT_TRUE(matching_detail::enumerate_ball(R, ystar, 4 * Q.trace() + 50, 1 << 24, [&](const std::vector<i64>& y, double) {
       if (!accept(y)) return;
       Eigen::VectorXd v(d);
       for (int i = 0; i < d; ++i) v(i) = static_cast<double>(y[i]) - ystar(i);
