@@ -1131,9 +1131,9 @@ class Solver {
     if (!dive_)
       for (int i = 0; i < r; ++i) budgets[i] = thr - node.cost - others(i, false);
 
-    // Excess split: with L_k the column bounds and S = thr − cost − Σ L_k, the column q of least excess
-    // x = f_q − L_q in a completion below thr has x < S / r, and every other column k has f_k >= L_k + x
-    // (its floor in the child). Branching over q and its points of excess < S / r covers every completion
+    // Excess split: with L_k the column bounds and S = thr − cost − Σ L_k, the first column q of least
+    // excess x = f_q − L_q in a completion below thr has x < S / r, and every other column k has
+    // f_k >= L_k + x (its floor in the child; > for k before q). Branching over q and its points of excess < S / r covers every completion
     // and enumerates r small balls instead of one large one (a column's ball grows like its budget^{d/2}).
     // Single-column branching is only counted exactly (full budgets enumerated) when it might compete.
     bool split = false;
@@ -1187,12 +1187,21 @@ class Solver {
     };
     std::vector<Child> children;
     std::vector<double> lower(r, 0);
-    // Floors of the other columns when column q, the one of least excess, takes its e-th point.
+    // Floors of the other columns when column q, the first one of least excess, takes its e-th point: at
+    // excess 0 (ties are the rule there: near the optimum every column takes its cheapest point) the
+    // columns before q are strictly above their bound, else each branch would cover the optimum again.
+    // Other ties only duplicate work, so floors are lowered by a rounding margin.
     auto split_floors = [&](int q, size_t e) {
       std::vector<double> f(r, -kInf);
       const double x = node.cand[q].cost[e] - node.cand[q].lower();
-      for (int k = 0; k < r; ++k)
-        if (k != q) f[k] = node.cand[k].lower() + x;
+      for (int k = 0; k < r; ++k) {
+        const double lk = node.cand[k].lower();
+        if (k == q) continue;
+        if (x == 0)
+          f[k] = k < q ? std::nextafter(lk, kInf) : -kInf;
+        else
+          f[k] = lk + x - 1e-12 * (std::abs(lk) + x + s_);
+      }
       return f;
     };
     if (!split) {

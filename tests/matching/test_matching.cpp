@@ -447,6 +447,20 @@ TEST(Matching, RunnerUpOffProvesOnlyTheOptimum) {
   EXPECT_EQ(full.cohomology_map, r.cohomology_map);
 }
 
+// Near the optimum of a low-noise instance every column takes its cheapest point, so "the column of least
+// excess" is a tie among all of them; the runner-up search (threshold optimum + 4s) must not branch on each
+// tied column again (the first version of the excess split needed 56k nodes here instead of about 100).
+TEST(Matching, RunnerUpSearchOnLowNoiseStaysSmall) {
+  for (int g : {4, 6}) {
+    const auto inst = planted_matching_instance(g, 0.05, 30, g == 4, 11);
+    const MatchingResult r = solve_symplectic_matching(inst.problem, {});
+    expect_valid(inst.problem, r);
+    EXPECT_EQ(r.status, MatchingStatus::Optimal);
+    EXPECT_TRUE(r.runner_up_proven);
+    EXPECT_LT(r.nodes, 2000) << "genus " << g;
+  }
+}
+
 TEST(Matching, GenusZeroIsTrivial) {
   const MatchingResult r = solve_symplectic_matching(MatchingProblem{}, {});
   EXPECT_EQ(r.cohomology_map.size(), 0);
