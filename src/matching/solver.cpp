@@ -303,12 +303,21 @@ class Solver {
     return t;
   }
 
+  /// (z − c_j)ᵀ G (z − c_j). The one formula for a column's cost: lists, bounds and frontiers compare these
+  /// values, so every caller must get bitwise the same number for the same point.
   double column_cost(int j, const i64* z) const {
+    constexpr int kStack = 64;  // n = 2g <= 64 without allocating
+    double stack[kStack];
+    std::vector<double> heap(n_ > kStack ? n_ : 0);
+    double* e = n_ > kStack ? heap.data() : stack;
+    const double* c = C_.col(j).data();
+    for (int a = 0; a < n_; ++a) e[a] = static_cast<double>(z[a]) - c[a];
     double total = 0;
     for (int a = 0; a < n_; ++a) {
+      const double* g = G_.col(a).data();  // G symmetric: column a is row a
       double row = 0;
-      for (int b = 0; b < n_; ++b) row += G_(a, b) * (static_cast<double>(z[b]) - C_(b, j));
-      total += (static_cast<double>(z[a]) - C_(a, j)) * row;
+      for (int b = 0; b < a; ++b) row += g[b] * e[b];
+      total += e[a] * (2 * row + g[a] * e[a]);
     }
     return total;
   }
@@ -730,10 +739,21 @@ class Solver {
   /// z = z0 + B a: the coset point of free column i with lattice coordinates a.
   void coset_point(const Node& node, int i, const std::vector<i64>& a, std::vector<i64>& z) const {
     const VectorXl& z0 = node.cand[i].z0;
+    const Eigen::Index d = node.B.cols();
     for (int l = 0; l < n_; ++l) {
-      i128 v = z0(l);
-      for (Eigen::Index k = 0; k < node.B.cols(); ++k) v += static_cast<i128>(node.B(l, k)) * a[k];
-      z[l] = narrow(v);
+      long long v = z0(l);  // 64-bit with overflow checks; exact 128-bit only when needed
+      bool fast = true;
+      for (Eigen::Index k = 0; k < d && fast; ++k) {
+        long long p;
+        fast = !__builtin_mul_overflow(node.B(l, k), a[k], &p) && !__builtin_add_overflow(v, p, &v);
+      }
+      if (fast && v < kEntryLimit && v > -kEntryLimit) {
+        z[l] = v;
+        continue;
+      }
+      i128 w = z0(l);
+      for (Eigen::Index k = 0; k < d; ++k) w += static_cast<i128>(node.B(l, k)) * a[k];
+      z[l] = narrow(w);
     }
   }
 
