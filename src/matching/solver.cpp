@@ -163,10 +163,21 @@ class Solver {
         break;
       }
       if (timed_out_) break;
-      const double reached = threshold();
+      double reached = threshold();
       if (!optimum_proven && (best_->objective < level_ || reached < level_)) {
         optimum_proven = optimum_proven_ = true;
         proven_at_ = elapsed();
+        // The proof ran with the incumbent as threshold; the runner-up needs the same level again above it
+        // (searching both at once made the proof explore up to best + gap: 2–3x the nodes at g = 4, σ = 0.6).
+        if (opt_.runner_up) {
+          try {
+            search(root);
+          } catch (const NumericalError&) {
+            break;
+          }
+          if (timed_out_) break;
+          reached = threshold();
+        }
       }
       if (!opt_.runner_up || reached < level_ || (second_ && second_->objective < level_)) runner_up_proven = true;
       lower_ = optimum_proven ? best_->objective : std::max(lower_, level_);
@@ -293,7 +304,7 @@ class Solver {
     if (improving_) return best_->objective;
     double t = level_;
     if (best_) {
-      if (opt_.runner_up) {
+      if (opt_.runner_up && optimum_proven_) {  // the runner-up is searched once the optimum is proven
         t = std::min(t, best_->objective + ru_gap_);
         if (second_) t = std::min(t, second_->objective);
       } else {
