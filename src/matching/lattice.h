@@ -31,8 +31,8 @@ std::optional<MatrixXl> unimodular_inverse(const MatrixXl& A);
 void lll_reduce(MatrixXl& B, const Eigen::MatrixXd& G, double delta = 0.99);
 
 /// Calls emit(y, q) for every integer y with q = (y − y*)ᵀ RᵀR (y − y*) <= radius (R upper triangular, positive
-/// diagonal; q as accumulated by the search, up to rounding). Stops and returns false once more than max_visits search nodes were visited, or once `stop`
-/// (polled every 1024 visits) returns true.
+/// diagonal; q as accumulated by the search, up to rounding). Stops and returns false once more than max_visits
+/// search nodes were visited, or once `stop` (polled every 1024 visits) returns true.
 bool enumerate_ball(const Eigen::MatrixXd& R, const Eigen::VectorXd& ystar, double radius, long long max_visits,
                     const std::function<void(const std::vector<i64>&, double)>& emit, long long* visits = nullptr,
                     const std::function<bool()>& stop = {});

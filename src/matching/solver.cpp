@@ -36,10 +36,10 @@ constexpr int kPairOthersAll = 12;    // up to this many free columns, every col
 constexpr long long kPauseNodes = 500;  // search effort before a hard instance's first heuristics pause
 constexpr long long kTicksPerNode = 10;  // effort = nodes + clock checks / this (a node makes 4–14 checks;
                                          // one node screening a huge list makes millions)
-constexpr size_t kNeighbourhoods = 3000;
+constexpr size_t kNeighbourhoods = 3000;  // subsets of columns re-solved per size and pass (then sampled)
 constexpr int kSplitColumns = 3;      // excess split from this many free columns
 constexpr double kSplitGain = 1.0;    // ... when its children count is below this fraction of one column's
-constexpr double kSplitClear = 4.0;   // ... chosen without counting one column's when listed points say so  // subsets of columns re-solved per size and pass (then sampled)
+constexpr double kSplitClear = 4.0;   // ... chosen without counting one column's when listed points say so
 
 struct Candidates {
   VectorXl z0;              // a point of the coset z0 + L_F
@@ -928,7 +928,8 @@ class Solver {
       // The first compatible listed point at or above the floor, scanning at most kScreenScan entries
       // (sorted, so the entry after the scanned ones bounds any compatible point further down).
       const double floor = floors ? (*floors)[k] : -kInf;
-      const size_t first = static_cast<size_t>(std::lower_bound(ck.cost.begin(), ck.cost.end(), floor) - ck.cost.begin());
+      const auto at_floor = std::lower_bound(ck.cost.begin(), ck.cost.end(), floor);
+      const size_t first = static_cast<size_t>(at_floor - ck.cost.begin());
       const size_t scan = std::min(ck.size(), first + kScreenScan);
       double lb = std::max(floor, scan < ck.size() ? ck.cost[scan] : ck.frontier);
       for (size_t q = first; q < scan; ++q)
@@ -1164,9 +1165,10 @@ class Solver {
 
     // Excess split: with L_k the column bounds and S = thr − cost − Σ L_k, the first column q of least
     // excess x = f_q − L_q in a completion below thr has x < S / r, and every other column k has
-    // f_k >= L_k + x (its floor in the child; > for k before q). Branching over q and its points of excess < S / r covers every completion
-    // and enumerates r small balls instead of one large one (a column's ball grows like its budget^{d/2}).
-    // Single-column branching is only counted exactly (full budgets enumerated) when it might compete.
+    // f_k >= L_k + x (its floor in the child; > for k before q). Branching over q and its points of excess
+    // < S / r covers every completion and enumerates r small balls instead of one large one (a column's ball
+    // grows like its budget^{d/2}). Single-column branching is only counted exactly (full budgets
+    // enumerated) when it might compete.
     bool split = false;
     double excess = 0, split_count = kInf;
     if (!dive_ && r >= kSplitColumns) {

@@ -608,7 +608,8 @@ TEST(MatchingLattice, ClosestAcceptedPointAgreesWithBallEnumeration) {
     const double got = matching_detail::closest_point(R, ystar, std::numeric_limits<double>::infinity(), 1 << 22,
                                                       accept, best);
     double brute = std::numeric_limits<double>::infinity();
-    ASSERT_TRUE(matching_detail::enumerate_ball(R, ystar, 4 * Q.trace() + 50, 1 << 24, [&](const std::vector<i64>& y, double) {
+    const double ball = 4 * Q.trace() + 50;
+    ASSERT_TRUE(matching_detail::enumerate_ball(R, ystar, ball, 1 << 24, [&](const std::vector<i64>& y, double) {
       if (!accept(y)) return;
       Eigen::VectorXd v(d);
       for (int i = 0; i < d; ++i) v(i) = static_cast<double>(y[i]) - ystar(i);
