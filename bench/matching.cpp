@@ -9,6 +9,7 @@
 #include <cstring>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,14 @@ int main(int argc, char** argv) {
   double time_limit = 2.0;
   bool runner_up = true;
   std::vector<int> genera = {1, 2, 3, 4, 6, 8, 12, 16};
-  for (int a = 1; a < argc; ++a) {
+  std::vector<double> sigmas = {0.05, 0.1, 0.2, 0.3, 0.4, 0.6, 1.0, -1.0};  // -1: degenerate
+  auto usage = [] {
+    std::fprintf(stderr,
+                 "usage: bench_matching [--instances N] [--time-limit S] [--genera 1,2] [--sigmas 0.3,degen] "
+                 "[--no-runner-up]\n");
+    return 2;
+  };
+  for (int a = 1; a < argc; ++a) try {
     if (!std::strcmp(argv[a], "--instances") && a + 1 < argc) instances = std::atoi(argv[++a]);
     else if (!std::strcmp(argv[a], "--time-limit") && a + 1 < argc) time_limit = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--no-runner-up")) runner_up = false;
@@ -46,12 +54,18 @@ int main(int argc, char** argv) {
       genera.clear();
       std::stringstream list(argv[++a]);
       for (std::string g; std::getline(list, g, ',');) genera.push_back(std::stoi(g));
+    } else if (!std::strcmp(argv[a], "--sigmas") && a + 1 < argc) {
+      sigmas.clear();
+      std::stringstream list(argv[++a]);
+      for (std::string v; std::getline(list, v, ',');) sigmas.push_back(v == "degen" ? -1.0 : std::stod(v));
     } else {
-      std::fprintf(stderr, "usage: bench_matching [--instances N] [--time-limit S] [--genera 1,2] [--no-runner-up]\n");
-      return 2;
+      return usage();
     }
+  } catch (const std::exception&) {  // a list entry that is not a number
+    std::fprintf(stderr, "bench_matching: bad value for %s\n", argv[a - 1]);
+    return usage();
   }
-  const std::vector<double> sigmas = {0.05, 0.1, 0.2, 0.3, 0.4, 0.6, 1.0, -1.0};  // -1: degenerate
+  if (instances < 1 || !(time_limit >= 0) || genera.empty() || sigmas.empty()) return usage();
   std::printf("instances per cell: %d, time limit %.1f s, runner-up %s\n\n", instances, time_limit,
               runner_up ? "on (gap 4s, extra budget 2 s)" : "off");
   std::printf("| g | sigma | proven | t_proof med | t_proof max | t_total med | t_total max | nodes med | nodes max "

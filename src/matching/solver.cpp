@@ -72,6 +72,36 @@ struct Node {
   Eigen::MatrixXd R, GBt;         // chol(BᵀGB) upper, (G B)ᵀ
 };
 
+/// Every k-subset of {0, …, n−1} in lexicographic order when there are at most `max` of them, else `max`
+/// subsets drawn with `rng` (each sorted; repeats possible).
+std::vector<std::vector<int>> column_subsets(int n, int k, size_t max, std::mt19937_64& rng) {
+  std::vector<std::vector<int>> subsets;
+  double count = 1;
+  for (int i = 0; i < k; ++i) count = count * (n - i) / (i + 1);
+  if (count <= static_cast<double>(max)) {
+    std::vector<int> s(k);
+    std::iota(s.begin(), s.end(), 0);
+    for (;;) {
+      subsets.push_back(s);
+      int i = k - 1;
+      while (i >= 0 && s[i] == n - k + i) --i;
+      if (i < 0) break;
+      ++s[i];
+      for (int t = i + 1; t < k; ++t) s[t] = s[t - 1] + 1;
+    }
+    return subsets;
+  }
+  std::vector<int> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  for (size_t q = 0; q < max; ++q) {
+    for (int i = 0; i < k; ++i) std::swap(all[i], all[i + rng() % (n - i)]);
+    std::vector<int> s(all.begin(), all.begin() + k);
+    std::sort(s.begin(), s.end());
+    subsets.push_back(std::move(s));
+  }
+  return subsets;
+}
+
 i64 gcd_abs(i64 a, i64 b) {
   a = a < 0 ? -a : a;
   b = b < 0 ? -b : b;
@@ -654,30 +684,7 @@ class Solver {
       bool improved = true;
       for (int pass = 0; improved && pass < 8; ++pass) {
         improved = false;
-        std::vector<std::vector<int>> subsets;
-        double count = 1;
-        for (int i = 0; i < k; ++i) count = count * (n_ - i) / (i + 1);
-        if (count <= static_cast<double>(kNeighbourhoods)) {
-          std::vector<int> s(k);
-          std::iota(s.begin(), s.end(), 0);
-          for (;;) {
-            subsets.push_back(s);
-            int i = k - 1;
-            while (i >= 0 && s[i] == n_ - k + i) --i;
-            if (i < 0) break;
-            ++s[i];
-            for (int t = i + 1; t < k; ++t) s[t] = s[t - 1] + 1;
-          }
-        } else {
-          std::vector<int> all(n_);
-          std::iota(all.begin(), all.end(), 0);
-          for (size_t q = 0; q < kNeighbourhoods; ++q) {
-            for (int i = 0; i < k; ++i) std::swap(all[i], all[i + rng() % (n_ - i)]);
-            std::vector<int> s(all.begin(), all.begin() + k);
-            std::sort(s.begin(), s.end());
-            subsets.push_back(s);
-          }
-        }
+        const std::vector<std::vector<int>> subsets = column_subsets(n_, k, kNeighbourhoods, rng);
         MatrixXl current;
         std::optional<MatrixXl> Ninv;
         for (const auto& subset : subsets) {
