@@ -50,8 +50,8 @@ struct Candidates {
   // Inherited list, filtered on demand: a child's points are the parent's points that pair to t with the
   // new column (kz = Kᵀ z) and stay admissible. Most children are pruned after their first few points, so
   // filtering whole parent lists up front was most of the search time. The parent outlives the child
-  // (depth first; beam levels detach first). While a source is set, frontier = cost of the next unscanned
-  // source entry (or the source's frontier once all are scanned, which also ends the source).
+  // (depth first; beam levels detach first). While a source is set, the cursor is inside it and frontier = the
+  // cost at the cursor; a fully scanned source ends (seek_frontier).
   const Candidates* source = nullptr;
   size_t cursor = 0;
   double floor = -std::numeric_limits<double>::infinity();  // points below it belong to other branches
@@ -184,15 +184,20 @@ class Solver {
     }
     bool optimum_proven = false;
     bool runner_up_proven = false;
-    for (double slack = s_ / 4; !timed_out_;) {
-      level_ = base + slack;
+    // One pass over the current level; false when lattice entries leave the exact range (then stop with what is
+    // certified).
+    auto search_level = [&] {
       try {
         search(root);
-      } catch (const NumericalError&) {  // lattice entries out of exact range: stop with what is certified
+        return true;
+      } catch (const NumericalError&) {
         improving_ = false;
-        break;
+        return false;
       }
-      if (timed_out_) break;
+    };
+    for (double slack = s_ / 4; !timed_out_;) {
+      level_ = base + slack;
+      if (!search_level() || timed_out_) break;
       double reached = threshold();
       if (!optimum_proven && (best_->objective < level_ || reached < level_)) {
         optimum_proven = optimum_proven_ = true;
@@ -200,12 +205,7 @@ class Solver {
         // The proof ran with the incumbent as threshold; the runner-up needs the same level again above it
         // (searching both at once made the proof explore up to best + gap: 2–3x the nodes at g = 4, σ = 0.6).
         if (opt_.runner_up) {
-          try {
-            search(root);
-          } catch (const NumericalError&) {
-            break;
-          }
-          if (timed_out_) break;
+          if (!search_level() || timed_out_) break;
           reached = threshold();
         }
       }
@@ -288,10 +288,10 @@ class Solver {
     return timed_out_;
   }
 
-  /// On a hard instance that slack deepening has not closed after kPauseNodes nodes (or 25 % of the time
+  /// On a hard instance that slack deepening has not closed after kPauseNodes of effort (or 25 % of the time
   /// limit), works on the incumbent from inside the search, which then continues where it was with a
-  /// threshold that can only have dropped: a narrow beam and neighbourhood search, then after 10x the nodes
-  /// (or at 50 %) wider beams. Triggering by node count keeps proven runs reproducible across machines.
+  /// threshold that can only have dropped: a narrow beam and neighbourhood search, then after 10x the effort
+  /// (or at 50 %) wider beams. Triggering by effort, not the clock, keeps proven runs reproducible.
   void improve_incumbent() {
     pause_at_ = kInf;
     pause_nodes_ = LLONG_MAX;
@@ -775,16 +775,28 @@ class Solver {
     }
   }
 
+  /// Index of the first listed point of cost >= floor.
+  static size_t first_at_floor(const Candidates& c, double floor) {
+    return static_cast<size_t>(std::lower_bound(c.cost.begin(), c.cost.end(), floor) - c.cost.begin());
+  }
+
+  /// Sets an inheriting list's frontier from its cursor; a fully scanned source ends (the list then continues
+  /// from the source's frontier, never below the floor).
+  static void seek_frontier(Candidates& c) {
+    const Candidates& src = *c.source;
+    if (c.cursor < src.size()) {
+      c.frontier = src.cost[c.cursor];
+    } else {
+      c.frontier = std::max(src.frontier, c.floor);
+      c.source = nullptr;
+    }
+  }
+
   /// Moves inherited points of free column i below `radius` into its list until it holds `want`.
   void pull(Node& node, int i, double radius, size_t want) const {
     Candidates& c = node.cand[i];
     while (c.source && c.size() < want) {
       const Candidates& src = *c.source;
-      if (c.cursor == src.size()) {
-        c.frontier = std::max(src.frontier, c.floor);
-        c.source = nullptr;
-        break;
-      }
       if (src.cost[c.cursor] >= radius) break;
       const i64* z = src.point(c.cursor, n_);
       if (pairs_to(c.source_kz, z, c.source_t) && admissible(node.KB, z)) {
@@ -792,7 +804,7 @@ class Solver {
         c.points.insert(c.points.end(), z, z + n_);
       }
       ++c.cursor;
-      c.frontier = c.cursor < src.size() ? src.cost[c.cursor] : std::max(src.frontier, c.floor);
+      seek_frontier(c);
     }
   }
 
@@ -935,8 +947,7 @@ class Solver {
       // The first compatible listed point at or above the floor, scanning at most kScreenScan entries
       // (sorted, so the entry after the scanned ones bounds any compatible point further down).
       const double floor = floors ? (*floors)[k] : -kInf;
-      const auto at_floor = std::lower_bound(ck.cost.begin(), ck.cost.end(), floor);
-      const size_t first = static_cast<size_t>(at_floor - ck.cost.begin());
+      const size_t first = first_at_floor(ck, floor);
       const size_t scan = std::min(ck.size(), first + kScreenScan);
       double lb = std::max(floor, scan < ck.size() ? ck.cost[scan] : ck.frontier);
       for (size_t q = first; q < scan; ++q)
@@ -1087,13 +1098,8 @@ class Solver {
       nc.source = &ck;
       nc.source_kz = kz;
       nc.source_t = t;
-      nc.cursor = static_cast<size_t>(std::lower_bound(ck.cost.begin(), ck.cost.end(), nc.floor) - ck.cost.begin());
-      if (nc.cursor < ck.size()) {
-        nc.frontier = ck.cost[nc.cursor];
-      } else {
-        nc.frontier = std::max(ck.frontier, nc.floor);
-        nc.source = nullptr;
-      }
+      nc.cursor = first_at_floor(ck, nc.floor);
+      seek_frontier(nc);
       nc.visits = ck.visits;
       child.free.push_back(jk);
       child.cand.push_back(std::move(nc));
@@ -1235,8 +1241,8 @@ class Solver {
       std::vector<double> f(r, -kInf);
       const double x = node.cand[q].cost[e] - node.cand[q].lower();
       for (int k = 0; k < r; ++k) {
-        const double lk = node.cand[k].lower();
         if (k == q) continue;
+        const double lk = node.cand[k].lower();
         if (x == 0)
           f[k] = k < q ? std::nextafter(lk, kInf) : -kInf;
         else
@@ -1287,7 +1293,6 @@ class Solver {
       if (timed_out_ || (dive_ && found_)) return;
     }
   }
-
 };
 
 SolverOutput solve_exact(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C, const MatrixXl& K, const MatrixXl& T,
