@@ -58,7 +58,7 @@ homap_stage(operators DEPS homap_surface homap_cholmod)                     # co
 homap_stage(homology  DEPS homap_surface)                                   # tree-cotree basis, intersection form
 homap_stage(harmonic  DEPS homap_homology homap_operators)                  # harmonic cohomology basis, potentials
 homap_stage(paths     DEPS homap_homology PRIVATE_DEPS fmt::fmt)            # homology-constrained shortest loops, transfer
-homap_stage(matching)                                                       # exact symplectic matching solver
+homap_stage(matching  DEPS Threads::Threads)                                # exact symplectic matching solver
 homap_stage(maps      DEPS homap_harmonic homap_operators PRIVATE_DEPS homap_io embree) # input maps, transport
 homap_stage(infer     DEPS homap_maps homap_matching homap_io nlohmann_json::nlohmann_json)
 homap_stage(report    DEPS homap_surface homap_io nlohmann_json::nlohmann_json) # HTML report, exports (no solver)

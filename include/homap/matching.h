@@ -28,6 +28,10 @@ struct MatchingOptions {
   /// Extra seconds (within time_limit) spent on proving the runner-up once the optimum is proven; the
   /// runner-up found so far is reported with runner_up_proven = false when this runs out.
   double runner_up_time_limit = 2.0;
+  /// Threads searching the root's subtrees (0: one per core). The search does not depend on it: answers and
+  /// node counts are the same for every thread count (subtrees start from incumbents committed in order), so
+  /// only the time differs. Heuristics pauses run on one more thread beside them when threads > 1.
+  int threads = 0;
   /// Called now and then during long solves (elapsed seconds, best objective, lower bound, nodes).
   std::function<void(double, double, double, long long)> progress;
 };

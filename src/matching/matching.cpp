@@ -134,6 +134,7 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
   if (!(options.runner_up_gap >= 0) || !std::isfinite(options.runner_up_gap))
     throw InputError("matching: runner_up_gap must be finite and >= 0");
   if (!(options.runner_up_time_limit >= 0)) throw InputError("matching: runner_up_time_limit must be >= 0");
+  if (options.threads < 0) throw InputError("matching: threads must be >= 0 (0: one per core)");
 
   MatchingResult result;
   if (n == 0) return result;  // genus 0: the empty map is the only one

@@ -7,7 +7,13 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
+#include <atomic>
 #include <climits>
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -39,7 +45,9 @@ constexpr long long kTicksPerNode = 10;  // effort = nodes + clock checks / this
 constexpr size_t kNeighbourhoods = 3000;  // subsets of columns re-solved per size and pass (then sampled)
 constexpr int kSplitColumns = 3;      // excess split from this many free columns
 constexpr double kSplitGain = 1.0;    // ... when its children count is below this fraction of one column's
-constexpr double kSplitClear = 4.0;   // ... chosen without counting one column's when listed points say so
+constexpr double kSplitClear = 4.0;
+constexpr size_t kSubtreeWindow = 16;  // root subtree k starts from the incumbents committed before k − this
+constexpr long long kHeuristicsLag = 2000;  // effort committed before a heuristics pause's incumbents enter   // ... chosen without counting one column's when listed points say so
 
 struct Candidates {
   VectorXl z0;              // a point of the coset z0 + L_F
@@ -128,7 +136,10 @@ class Solver {
     Tinv_ = *unimodular_inverse(T_);  // T is unimodular (validated): Ω_A
     right_dirs_ = transvection_directions(T_);
     left_dirs_ = transvection_directions(K_);
+    threads_ = opt_.threads > 0 ? opt_.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     start_ = std::chrono::steady_clock::now();
+    inc_ = std::make_shared<Incumbents>();
+    stop_ = std::make_shared<std::atomic<bool>>(false);
   }
 
   /// Every column free, nothing listed yet.
@@ -157,27 +168,28 @@ class Solver {
       root = fresh_root();
     }
     dive_ = false;
-    if (fallback && (!best_ || timed_out_)) {  // the dive ran out of time: polish the fallback briefly
+    if (fallback && (!has_best() || timed_out_)) {  // the dive ran out of time: polish the fallback briefly
       local_search(*fallback, 100000, std::max(opt_.time_limit, elapsed()) + kGrace);
       if (satisfies(*fallback)) insert(*fallback, objective(*fallback));
     }
-    if (!best_) {  // no fallback (form entries too large for exact reduction): let the dive finish
+    if (!has_best()) {  // no fallback (form entries too large for exact reduction): let the dive finish
       timed_out_ = false;
+      *stop_ = false;
       dive_ = ignore_limit_ = true;
       search(root);
       dive_ = ignore_limit_ = false;
       timed_out_ = elapsed() > opt_.time_limit;
     }
-    if (!best_) throw NumericalError("matching: no feasible matrix found (symplectic basis out of range)");
-    out.first_incumbent_objective = best_->objective;
+    if (!has_best()) throw NumericalError("matching: no feasible matrix found (symplectic basis out of range)");
+    out.first_incumbent_objective = best_objective();
 
     // Root bound (columns, then pairs). A large gap to the incumbent marks a hard instance, on which slack
     // deepening yields twice to the primal heuristics (improve_incumbent).
     double columns = 0;  // valid whatever the lists hold: each lower() bounds its column
     for (const auto& c : root.cand) columns += c.lower();
-    const double base = timed_out_ ? std::min(columns, best_->objective) : root_bound(root, best_->objective);
-    lower_ = std::min(base, best_->objective);
-    const bool hard = !timed_out_ && best_->objective - base > kPairSlack * s_;
+    const double base = timed_out_ ? std::min(columns, best_objective()) : root_bound(root, best_objective());
+    lower_ = std::min(base, best_objective());
+    const bool hard = !timed_out_ && best_objective() - base > kPairSlack * s_;
     if (hard) {
       pause_nodes_ = kPauseNodes;
       pause_at_ = 0.25 * opt_.time_limit;
@@ -199,7 +211,7 @@ class Solver {
       level_ = base + slack;
       if (!search_level() || timed_out_) break;
       double reached = threshold();
-      if (!optimum_proven && (best_->objective < level_ || reached < level_)) {
+      if (!optimum_proven && (best_objective() < level_ || reached < level_)) {
         optimum_proven = optimum_proven_ = true;
         proven_at_ = elapsed();
         // The proof ran with the incumbent as threshold; the runner-up needs the same level again above it
@@ -209,23 +221,24 @@ class Solver {
           reached = threshold();
         }
       }
-      if (!opt_.runner_up || reached < level_ || (second_ && second_->objective < level_)) runner_up_proven = true;
-      lower_ = optimum_proven ? best_->objective : std::max(lower_, level_);
+      if (!opt_.runner_up || reached < level_ || second_objective() < level_) runner_up_proven = true;
+      lower_ = optimum_proven ? best_objective() : std::max(lower_, level_);
       report_progress(true);
       if (optimum_proven && runner_up_proven) break;
       if (!std::isfinite(level_)) break;
       slack *= 2;
     }
-    out.best = best_->M;
-    out.objective = best_->objective;
-    out.lower_bound = optimum_proven ? best_->objective : std::min(lower_, best_->objective);
+    const std::optional<Solution>&best = inc_->best, &second = inc_->second;  // no other thread left
+    out.best = best->M;
+    out.objective = best->objective;
+    out.lower_bound = optimum_proven ? best->objective : std::min(lower_, best->objective);
     out.optimal = optimum_proven;
     out.runner_up_proven = runner_up_proven && optimum_proven;
-    if (second_ && second_->objective < best_->objective + ru_gap_) {
-      out.second = second_->M;
-      out.second_objective = second_->objective;
+    if (second && second->objective < best->objective + ru_gap_) {
+      out.second = second->M;
+      out.second_objective = second->objective;
     } else {
-      out.second_objective = best_->objective + ru_gap_;
+      out.second_objective = best->objective + ru_gap_;
     }
     out.nodes = nodes_;
     out.unit = s_;
@@ -261,7 +274,28 @@ class Solver {
   long long ticks_ = 0;                // tick() calls
   long long effort() const { return nodes_ + ticks_ / kTicksPerNode; }  // deterministic, unlike the clock
   int pauses_ = 0;
-  std::optional<Solution> best_, second_;
+  // Incumbents, shared with the worker copies of the solver that search the root's subtrees in parallel.
+  // Incumbents. The workers that search the root's subtrees each keep their own, merged in order at commits.
+  struct Incumbents {
+    std::mutex mutex;
+    std::optional<Solution> best, second;
+    std::atomic<double> best_objective{kInf}, second_objective{kInf};  // read without the lock (thresholds)
+    bool log = false;                                                  // keep `accepted` (a worker's)
+    std::vector<Solution> accepted;  // every insert that changed best or second, in order
+  };
+  std::shared_ptr<Incumbents> inc_;
+  std::shared_ptr<std::atomic<bool>> stop_;  // some thread ran out of time: all stop
+  bool worker_ = false;  // a worker copy: no heuristics pauses, no progress reports
+  bool in_subtrees_ = false;  // searching the root's subtrees: heuristics pauses come between commits
+  int threads_ = 1;
+
+  bool has_best() const { return std::isfinite(best_objective()); }
+  double best_objective() const { return inc_->best_objective.load(std::memory_order_relaxed); }
+  double second_objective() const { return inc_->second_objective.load(std::memory_order_relaxed); }
+  MatrixXl best_matrix() const {
+    std::lock_guard<std::mutex> lock(inc_->mutex);
+    return inc_->best->M;
+  }
 
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -272,7 +306,7 @@ class Solver {
     const double t = elapsed();
     if (!force && t - last_progress_ < 0.5) return;
     last_progress_ = t;
-    opt_.progress(t, best_ ? best_->objective : kInf, lower_, nodes_);
+    opt_.progress(t, best_objective(), lower_, nodes_);
   }
 
   /// Checks the clock (a few tens of ns, cheap next to any caller); true once the time limit has passed.
@@ -282,8 +316,10 @@ class Solver {
     const double t = elapsed();
     if (t > opt_.time_limit && !ignore_limit_) timed_out_ = true;
     if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
+    if (!ignore_limit_ && stop_->load(std::memory_order_relaxed)) timed_out_ = true;
+    if (timed_out_) *stop_ = true;  // the other threads stop at their next tick
     ++ticks_;
-    if (!timed_out_ && (t > pause_at_ || effort() >= pause_nodes_) && !optimum_proven_) improve_incumbent();
+    if (!worker_ && !in_subtrees_ && pause_due()) improve_incumbent();
     report_progress(false);
     return timed_out_;
   }
@@ -295,12 +331,28 @@ class Solver {
   void improve_incumbent() {
     pause_at_ = kInf;
     pause_nodes_ = LLONG_MAX;
+    const bool first = pauses_++ == 0;
+    run_heuristics(first);
+    schedule_second_pause(first);
+  }
+
+  bool pause_due() const {
+    return !timed_out_ && !optimum_proven_ && (elapsed() > pause_at_ || effort() >= pause_nodes_);
+  }
+
+  void schedule_second_pause(bool first) {
+    if (!first) return;
+    pause_nodes_ = effort() + 10 * kPauseNodes;
+    pause_at_ = std::max(0.5 * opt_.time_limit, elapsed());
+  }
+
+  void run_heuristics(bool first) {
     // The beams start from a fresh root: the search's root lists depend on how far it got, and the
     // heuristics should not (the same instance gives the same incumbents).
     const Node root = fresh_root();
     // A heuristic that runs out of the exact entry range just stops: it only ever adds verified incumbents.
     try {
-      run_heuristics(root, pauses_++ == 0);
+      run_heuristics(root, first);
     } catch (const NumericalError&) {
       improving_ = false;
     }
@@ -311,8 +363,6 @@ class Solver {
     if (first) {
       beam_search(root, 8, 12, now + 0.15 * limit);
       improve_by_neighbourhoods(now + 0.2 * limit);
-      pause_nodes_ = effort() + 10 * kPauseNodes;
-      pause_at_ = std::max(0.5 * limit, elapsed());
     } else {
       for (size_t width : {32, 128}) beam_search(root, width, 12, now + 0.25 * limit);
       improve_by_neighbourhoods(now + 0.3 * limit);
@@ -331,17 +381,11 @@ class Solver {
   }
 
   double threshold() const {
-    if (improving_) return best_->objective;
-    double t = level_;
-    if (best_) {
-      if (opt_.runner_up && optimum_proven_) {  // the runner-up is searched once the optimum is proven
-        t = std::min(t, best_->objective + ru_gap_);
-        if (second_) t = std::min(t, second_->objective);
-      } else {
-        t = std::min(t, best_->objective);
-      }
-    }
-    return t;
+    const double best = best_objective();  // infinite while there is none
+    if (improving_) return best;
+    if (opt_.runner_up && optimum_proven_)  // the runner-up is searched once the optimum is proven
+      return std::min({level_, best + ru_gap_, second_objective()});
+    return std::min(level_, best);
   }
 
   /// (z − c_j)ᵀ G (z − c_j). The one formula for a column's cost: lists, bounds and frontiers compare these
@@ -425,14 +469,23 @@ class Solver {
   // ---- incumbents ---------------------------------------------------------------------------------------
 
   bool insert(const MatrixXl& M, double obj) {
-    if ((best_ && best_->M == M) || (second_ && second_->M == M)) return false;
-    if (!best_ || obj < best_->objective) {
-      second_ = std::move(best_);
-      best_ = Solution{M, obj};
-      return true;
+    Incumbents& sh = *inc_;
+    std::lock_guard<std::mutex> lock(sh.mutex);
+    auto& best = sh.best;
+    auto& second = sh.second;
+    if ((best && best->M == M) || (second && second->M == M)) return false;
+    bool better = false;
+    if (!best || obj < best->objective) {
+      second = std::move(best);
+      best = Solution{M, obj};
+      better = true;
+    } else if (!second || obj < second->objective) {
+      second = Solution{M, obj};
     }
-    if (!second_ || obj < second_->objective) second_ = Solution{M, obj};
-    return false;
+    sh.best_objective = best->objective;
+    sh.second_objective = second ? second->objective : kInf;
+    if (sh.log) sh.accepted.push_back(Solution{M, obj});
+    return better;
   }
 
   void record(const MatrixXl& M) {
@@ -440,8 +493,8 @@ class Solver {
     if (!insert(M, objective(M))) return;
     MatrixXl L = M;
     if (local_search(L) && satisfies(L)) insert(L, objective(L));
-    if (opt_.runner_up && best_) {  // seed the runner-up threshold near the new best
-      const auto N = best_neighbor(best_->M);
+    if (opt_.runner_up) {  // seed the runner-up threshold near the new best
+      const auto N = best_neighbor(best_matrix());
       if (N && satisfies(*N)) insert(*N, objective(*N));
     }
   }
@@ -692,17 +745,17 @@ class Solver {
             improving_ = false;
             return;
           }
-          if (!Ninv || current != best_->M) {
-            current = best_->M;
+          if (!Ninv || current != best_matrix()) {
+            current = best_matrix();
             Ninv = multiply(current, Tinv_);  // (MᵀK)⁻¹ = M T⁻¹ since MᵀKM = T: no elimination, no blow-up
           }
-          const double before = best_->objective;
+          const double before = best_objective();
           try {
             Node node = neighbourhood(current, *Ninv, subset);
             search(node);
           } catch (const NumericalError&) {  // entries out of exact range in this neighbourhood: skip it
           }
-          if (best_->objective < before) improved = true;
+          if (best_objective() < before) improved = true;
         }
       }
     }
@@ -1285,13 +1338,194 @@ class Solver {
     }
     std::stable_sort(children.begin(), children.end(),
                      [](const Child& x, const Child& y) { return x.bound < y.bound; });
-    for (const Child& ch : children) {
-      if (ch.bound >= threshold()) continue;
+    auto expand = [&](Solver& solver, const Child& ch) {
+      if (ch.bound >= solver.threshold()) return;
       const std::vector<double> f = ch.split ? split_floors(ch.column, ch.entry) : std::vector<double>();
-      Node child = make_child(node, ch.column, ch.entry, ch.split ? &f : nullptr);
-      search(child);
+      Node child = solver.make_child(node, ch.column, ch.entry, ch.split ? &f : nullptr);
+      solver.search(child);
+    };
+    // The root's subtrees, on threads_ threads (the root's lists are read-only from here on, so the children
+    // may share them).
+    if (!worker_ && !dive_ && !improving_ && r == n_) {
+      search_subtrees(children.size(), [&](Solver& solver, size_t k) { expand(solver, children[k]); });
+      return;
+    }
+    for (const Child& ch : children) {
+      expand(*this, ch);
       if (timed_out_ || (dive_ && found_)) return;
     }
+  }
+
+  /// Runs task(solver, k) for the root's subtrees k = 0, …, count − 1 on threads_ threads, reproducibly:
+  /// subtree k starts from the incumbents as they were once subtrees 0, …, k − kSubtreeWindow − 1 were
+  /// committed (in order, each with the incumbents it found), so its search depends neither on timing nor on
+  /// the number of threads. A heuristics pause starts at a commit, from the incumbents then, on its own thread
+  /// beside the workers, and its incumbents enter at the first commit kHeuristicsLag effort later (or at the
+  /// end). After an exception in subtree k, later subtrees are not committed and it is rethrown.
+  template <class Task>
+  void search_subtrees(size_t count, Task&& task) {
+    if (count == 0) return;
+    struct Result {
+      std::vector<Solution> accepted;
+      long long nodes = 0, ticks = 0;
+      bool timed_out = false, done = false;
+      std::exception_ptr error;
+    };
+    std::vector<Result> results(count);
+    std::vector<std::pair<size_t, Snapshot>> snapshots{{0, snapshot()}};  // (commits, incumbents) on change
+    std::mutex mutex;
+    std::condition_variable committed_more;
+    size_t committed = 0;
+    bool committing = false;
+    std::exception_ptr failure;
+    std::atomic<size_t> next{0};
+    struct Pause {
+      std::unique_ptr<Solver> solver;
+      std::thread thread;
+      long long merge_at = 0;
+      bool first = false;
+    };
+    std::optional<Pause> pause;
+    auto merge_pause = [&] {
+      if (pause->thread.joinable()) pause->thread.join();
+      absorb(*pause->solver);
+      schedule_second_pause(pause->first);
+      pause.reset();
+    };
+    in_subtrees_ = true;
+
+    // Commits finished subtrees in order; the caller holds `lock`, released while a commit runs.
+    auto advance = [&](std::unique_lock<std::mutex>& lock) {
+      if (committing) return;  // the committing thread picks this result up
+      committing = true;
+      while (committed < count && results[committed].done && !failure) {
+        Result& res = results[committed];
+        lock.unlock();
+        for (const Solution& found : res.accepted) insert(found.M, found.objective);
+        nodes_ += res.nodes;
+        ticks_ += res.ticks;
+        timed_out_ = timed_out_ || res.timed_out;
+        tick();  // the main solver's clock and progress report
+        if (pause && effort() >= pause->merge_at) merge_pause();
+        if (!pause && pause_due()) {  // from the incumbents as committed so far
+          pause_at_ = kInf;
+          pause_nodes_ = LLONG_MAX;
+          pause.emplace();
+          pause->first = pauses_++ == 0;
+          pause->merge_at = effort() + kHeuristicsLag;
+          pause->solver = worker_copy();
+          Solver& h = *pause->solver;
+          const bool first = pause->first;
+          if (threads_ > 1)
+            pause->thread = std::thread([&h, first] { h.run_heuristics(first); });
+          else
+            h.run_heuristics(first);
+        }
+        Snapshot state = snapshot();
+        lock.lock();
+        if (res.error) failure = res.error;
+        ++committed;
+        if (!same(state, snapshots.back().second)) snapshots.emplace_back(committed, std::move(state));
+        committed_more.notify_all();
+      }
+      committing = false;
+    };
+    auto loop = [&](Solver& worker) {
+      for (size_t k; (k = next.fetch_add(1)) < count;) {
+        std::unique_lock<std::mutex> lock(mutex);
+        const size_t base = k > kSubtreeWindow ? k - kSubtreeWindow : 0;
+        committed_more.wait(lock, [&] { return committed >= base || failure; });
+        Result res;
+        if (!failure) {
+          auto at = std::upper_bound(snapshots.begin(), snapshots.end(), base,
+                                     [](size_t b, const auto& snap) { return b < snap.first; });
+          const Snapshot start = std::prev(at)->second;
+          lock.unlock();
+          worker.restart_from(start);
+          try {
+            task(worker, k);
+          } catch (...) {
+            res.error = std::current_exception();
+          }
+          res.accepted = std::move(worker.inc_->accepted);
+          res.nodes = worker.nodes_;
+          res.ticks = worker.ticks_;
+          res.timed_out = worker.timed_out_;
+          lock.lock();
+        }
+        res.done = true;
+        results[k] = std::move(res);
+        advance(lock);
+      }
+    };
+    const int threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads_), count));
+    std::vector<std::unique_ptr<Solver>> workers;
+    for (int t = 0; t < threads; ++t) workers.push_back(worker_copy());
+    std::vector<std::thread> pool;
+    std::exception_ptr crash;  // not from a subtree (allocation failure while committing)
+    std::mutex crash_mutex;
+    auto guarded = [&](Solver& worker) {
+      try {
+        loop(worker);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(crash_mutex);
+        if (!crash) crash = std::current_exception();
+        *stop_ = true;
+      }
+    };
+    for (int t = 1; t < threads; ++t) pool.emplace_back(guarded, std::ref(*workers[t]));
+    guarded(*workers[0]);
+    for (auto& thread : pool) thread.join();
+    if (pause) merge_pause();  // a pause still running when the subtrees ran out
+    in_subtrees_ = false;
+    if (crash) std::rethrow_exception(crash);
+    if (failure) std::rethrow_exception(failure);
+  }
+
+  using Snapshot = std::pair<std::optional<Solution>, std::optional<Solution>>;  // best, second
+
+  Snapshot snapshot() const {
+    std::lock_guard<std::mutex> lock(inc_->mutex);
+    return {inc_->best, inc_->second};
+  }
+
+  static bool same(const Snapshot& x, const Snapshot& y) {
+    auto eq = [](const std::optional<Solution>& a, const std::optional<Solution>& b) {
+      return a.has_value() == b.has_value() && (!a || a->M == b->M);
+    };
+    return eq(x.first, y.first) && eq(x.second, y.second);
+  }
+
+  /// A copy for another thread: same problem, level and flags, shared stop flag, its own incumbents (a copy
+  /// of the current ones, logged) and counters; never pauses for heuristics itself.
+  std::unique_ptr<Solver> worker_copy() const {
+    auto w = std::make_unique<Solver>(*this);
+    w->worker_ = true;
+    w->in_subtrees_ = false;
+    w->opt_.progress = nullptr;
+    w->pause_at_ = kInf;
+    w->pause_nodes_ = LLONG_MAX;
+    w->restart_from(snapshot());
+    return w;
+  }
+
+  /// Fresh logged incumbents holding `start`, zero counters.
+  void restart_from(const Snapshot& start) {
+    inc_ = std::make_shared<Incumbents>();
+    if (start.first) insert(start.first->M, start.first->objective);
+    if (start.second) insert(start.second->M, start.second->objective);
+    inc_->log = true;
+    nodes_ = ticks_ = 0;
+  }
+
+  /// Takes over what a worker copy found and counted.
+  void absorb(Solver& w) {
+    for (const Solution& found : w.inc_->accepted) insert(found.M, found.objective);
+    w.inc_->accepted.clear();
+    nodes_ += w.nodes_;
+    ticks_ += w.ticks_;
+    w.nodes_ = w.ticks_ = 0;
+    timed_out_ = timed_out_ || w.timed_out_;
   }
 };
 

@@ -436,6 +436,46 @@ TEST(Matching, HeuristicsKeepHardProofsReproducible) {
   EXPECT_LE(a.objective, matching_objective(inst.problem, inst.planted) + 1e-9);
 }
 
+// The root's subtrees are searched on several threads, each from the incumbents committed in subtree order, so
+// the thread count changes the time only: same tree (node count), optimum and runner-up for 1, 2 and 3 threads,
+// on a hard instance (incumbent improvements during the search, heuristics pauses between commits) and on a
+// non-canonical one.
+TEST(Matching, ThreadCountDoesNotChangeTheSearch) {
+  const unsigned long long seed = 7919ull * 3 + 2600;  // the benchmark's g = 3, σ = 0.6, first instance
+  std::mt19937_64 rng(seed);
+  const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
+  const PlantedMatching instances[] = {planted_matching_instance(3, 0.6, condition, true, seed),
+                                       planted_matching_instance(4, 0.3, 30, false, 5)};
+  for (const auto& inst : instances) {
+    std::vector<MatchingResult> results;
+    for (int threads : {1, 2, 3}) {
+      MatchingOptions options;
+      options.time_limit = 30;
+      options.threads = threads;
+      results.push_back(solve_symplectic_matching(inst.problem, options));
+      expect_valid(inst.problem, results.back());
+      ASSERT_EQ(results.back().status, MatchingStatus::Optimal) << threads << " threads";
+    }
+    for (size_t t = 1; t < results.size(); ++t) {
+      EXPECT_EQ(results[t].nodes, results[0].nodes) << t + 1 << " threads";
+      EXPECT_EQ(results[t].cohomology_map, results[0].cohomology_map);
+      EXPECT_EQ(results[t].objective, results[0].objective);
+      EXPECT_EQ(results[t].runner_up_proven, results[0].runner_up_proven);
+      ASSERT_EQ(results[t].runner_up.has_value(), results[0].runner_up.has_value());
+      if (results[0].runner_up) {
+        EXPECT_EQ(*results[t].runner_up, *results[0].runner_up);
+      }
+    }
+  }
+}
+
+TEST(MatchingInput, RejectsNegativeThreadCount) {
+  const auto inst = planted_matching_instance(2, 0.1, 10, true, 1);
+  MatchingOptions options;
+  options.threads = -1;
+  EXPECT_THROW(solve_symplectic_matching(inst.problem, options), InputError);
+}
+
 TEST(Matching, RunnerUpOffProvesOnlyTheOptimum) {
   const auto inst = planted_matching_instance(3, 0.2, 30, false, 4);
   MatchingOptions options;
