@@ -1,5 +1,5 @@
 // Symplectic matching solver benchmark: genus x noise table on planted instances (BENCHMARKS.md).
-//   bench_matching [--instances N] [--time-limit S] [--genera 1,2,3] [--no-runner-up]
+//   bench_matching [--instances N] [--time-limit S] [--genera 1,2,3] [--no-runner-up] [--threads T]
 // Noise is Gaussian in the G-metric (e_jᵀ G e_j ~ σ² χ²_n), G has condition number 10–100 and det 1,
 // even instances use Ω = J, odd ones Ω = Uᵀ J U (random unimodular U, different on both sides);
 // "degen" = σ 0.1 with a quarter of the columns of C set to zero (undersampled handles).
@@ -38,18 +38,20 @@ int main(int argc, char** argv) {
   int instances = 5;
   double time_limit = 2.0;
   bool runner_up = true;
+  int threads = 0;
   std::vector<int> genera = {1, 2, 3, 4, 6, 8, 12, 16};
   std::vector<double> sigmas = {0.05, 0.1, 0.2, 0.3, 0.4, 0.6, 1.0, -1.0};  // -1: degenerate
   auto usage = [] {
     std::fprintf(stderr,
                  "usage: bench_matching [--instances N] [--time-limit S] [--genera 1,2] [--sigmas 0.3,degen] "
-                 "[--no-runner-up]\n");
+                 "[--no-runner-up] [--threads T]\n");
     return 2;
   };
   for (int a = 1; a < argc; ++a) try {
     if (!std::strcmp(argv[a], "--instances") && a + 1 < argc) instances = std::atoi(argv[++a]);
     else if (!std::strcmp(argv[a], "--time-limit") && a + 1 < argc) time_limit = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--no-runner-up")) runner_up = false;
+    else if (!std::strcmp(argv[a], "--threads") && a + 1 < argc) threads = std::stoi(argv[++a]);
     else if (!std::strcmp(argv[a], "--genera") && a + 1 < argc) {
       genera.clear();
       std::stringstream list(argv[++a]);
@@ -65,9 +67,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_matching: bad value for %s\n", argv[a - 1]);
     return usage();
   }
-  if (instances < 1 || !(time_limit >= 0) || genera.empty() || sigmas.empty()) return usage();
-  std::printf("instances per cell: %d, time limit %.1f s, runner-up %s\n\n", instances, time_limit,
-              runner_up ? "on (gap 4s, extra budget 2 s)" : "off");
+  if (instances < 1 || !(time_limit >= 0) || genera.empty() || sigmas.empty() || threads < 0) return usage();
+  std::printf("instances per cell: %d, time limit %.1f s, runner-up %s, threads %d (0: one per core)\n\n", instances,
+              time_limit, runner_up ? "on (gap 4s, extra budget 2 s)" : "off", threads);
   std::printf("| g | sigma | proven | t_proof med | t_proof max | t_total med | t_total max | nodes med | nodes max "
               "| <= planted | cert. gap med (unproven) | runner-up found |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -87,6 +89,7 @@ int main(int argc, char** argv) {
         homap::MatchingOptions options;
         options.time_limit = time_limit;
         options.runner_up = runner_up;
+        options.threads = threads;
         const homap::MatchingResult r = homap::solve_symplectic_matching(inst.problem, options);
         const bool opt = r.status == homap::MatchingStatus::Optimal;
         proven += opt;

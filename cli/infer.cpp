@@ -27,6 +27,7 @@ struct InferArgs {
   std::string loops_a, loops_b;
   std::string objective = "alignment", metric = "edges";
   double time_limit = 60, smoothness = 1e-3;
+  int threads = 0;
   bool quiet = false, verbose = false;
 };
 
@@ -117,6 +118,7 @@ int run_infer(const InferArgs& o) {
   options.objective = parse_objective(o.objective);
   options.metric = parse_form_metric(o.metric);
   options.matching.time_limit = o.time_limit;
+  options.matching.threads = o.threads;
   double last_progress = 0;
   options.matching.progress = [&](double elapsed, double best, double bound, long long nodes) {
     if (level >= 1 && elapsed - last_progress >= 1.0) {
@@ -236,6 +238,8 @@ const Registration registration{Command{
       sub.add_option("--metric", o->metric, "inner product of 1-forms in Eq. 18: edges (default) | hodge")
           ->check(CLI::IsMember({"edges", "hodge"}));
       sub.add_option("--time-limit", o->time_limit, "solver time limit in seconds (default 60)")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_option("--threads", o->threads, "solver threads (0: one per core, default; same answer for any)")
           ->check(CLI::NonNegativeNumber);
       sub.add_option("--smoothness", o->smoothness, "weight of the harmonic regularizer in transport (1e-3)")
           ->check(CLI::NonNegativeNumber);

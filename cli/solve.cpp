@@ -25,6 +25,7 @@ struct SolveArgs {
   double time_limit = 60;
   double runner_up_gap = 4;
   bool no_runner_up = false;
+  int threads = 0;
 };
 
 /// A rows x cols matrix from a list of lists; `integral` requires integers. Errors name file, key, entry.
@@ -88,6 +89,7 @@ int run(const SolveArgs& args) {
   options.time_limit = args.time_limit;
   options.runner_up = !args.no_runner_up;
   options.runner_up_gap = args.runner_up_gap;
+  options.threads = args.threads;
   if (Log::level > 0)
     options.progress = [](double t, double best, double lower, long long nodes) {
       std::cerr << fmt::format("solve: {:.1f} s, best {:.6g}, lower bound {:.6g}, {} nodes\n", t, best, lower, nodes);
@@ -136,6 +138,9 @@ const Registration registration{Command{
           ->capture_default_str()
           ->check(CLI::NonNegativeNumber);
       sub.add_flag("--no-runner-up", args->no_runner_up, "do not search the runner-up");
+      sub.add_option("--threads", args->threads, "search threads (0: one per core; the answer is the same for any)")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
       return [args] { return run(*args); };
     }}};
 

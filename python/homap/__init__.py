@@ -333,7 +333,7 @@ def _projection(a, b, align_landmarks, align_scale, smoothness):
 def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, fmap=None, softmap=None,
           project=False, align_landmarks=None, align_scale=False, objective="alignment", metric="edges",
           time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness=1e-3,
-          fmap_transposed=False, softmap_transposed=False):
+          fmap_transposed=False, softmap_transposed=False, threads=0):
     """Infers the homology map A -> B from an input map (the whole method, as ``homap infer``).
 
     A is (VA (n_A, 3), FA (m_A, 3)), B is (VB (n_B, 3), FB (m_B, 3)); both must have the same genus g.
@@ -361,7 +361,8 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
     Options: ``objective`` "alignment" (Eq. 18) or "integral" (Eq. 17); ``metric`` "edges" or "hodge";
     ``time_limit`` solver seconds (best-so-far and a certified bound on expiry, ``status`` "time_limit");
     ``root_a``, ``root_b`` tree-cotree roots; ``loops_a``, ``loops_b`` user bases (2g closed vertex sequences);
-    ``smoothness`` weight of the harmonic regularizer in transport.
+    ``smoothness`` weight of the harmonic regularizer in transport; ``threads`` solver threads (0: one per
+    core; the answer does not depend on it).
 
     Returns a :class:`Result` (the fields of result.json as numpy arrays).
     """
@@ -381,6 +382,7 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
         raise ValueError(f"metric: expected 'edges' or 'hodge', got {metric!r}")
     time_limit = _v.real(time_limit, "time_limit", 0)
     smoothness = _v.real(smoothness, "smoothness", 0)
+    threads = _v.integer(threads, "threads", 0, 1 << 16)
 
     a = _surface(VA, FA, "A")
     b = _surface(VB, FB, "B")
@@ -409,20 +411,21 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
         m = _projection(a, b, align_landmarks, align_scale, smoothness)
     t_map = time.perf_counter() - t0 - t_load
 
-    text = _homap.infer_json(a, b, m, root_a, root_b, loops_a, loops_b, objective, metric, time_limit, t_load,
+    text = _homap.infer_json(a, b, m, root_a, root_b, loops_a, loops_b, objective, metric, time_limit, threads, t_load,
                              t_map)
     return Result.from_json(text)
 
 
 # ---- Matching ---------------------------------------------------------------------------------------------------
 
-def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True, runner_up_gap=4.0):
+def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True, runner_up_gap=4.0, threads=0):
     """Exact symplectic matching (Sec. 5.6): the integer cohomology map M̄ minimizing
     Σ_j (m̄_j − c_j)ᵀ G (m̄_j − c_j) subject to M̄ Ω_A M̄ᵀ = Ω_B, proven optimal (or best-so-far at the time limit).
 
     G (n, n) symmetric positive definite, C (n, n) real target, omega_a and omega_b (n, n) integer,
     antisymmetric and unimodular; n = 2g. The runner-up (best feasible matrix other than the optimum) is searched
-    up to best + runner_up_gap · det(G)^{1/n}. Same problem and output as ``homap solve``.
+    up to best + runner_up_gap · det(G)^{1/n}. ``threads``: search threads (0: one per core); answers and node
+    counts do not depend on it. Same problem and output as ``homap solve``.
 
     Returns a dict: "cohomology_map" and "homology_map" (M = M̄⁻ᵀ) (n, n) int64, "objective", "lower_bound",
     "status" ("optimal" | "time_limit"), "nodes", "runner_up" (None or {"cohomology_map", "objective"}),
@@ -445,7 +448,8 @@ def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True, runner_up_gap=4
             raise ValueError(f"{name}: not antisymmetric")
     time_limit = _v.real(time_limit, "time_limit", 0)
     runner_up_gap = _v.real(runner_up_gap, "runner_up_gap", 0)
-    out = _homap.solve(G, C, omega_a, omega_b, time_limit, bool(runner_up), runner_up_gap)
+    threads = _v.integer(threads, "threads", 0, 1 << 16)
+    out = _homap.solve(G, C, omega_a, omega_b, time_limit, bool(runner_up), runner_up_gap, threads)
     for key in ("cohomology_map", "homology_map"):
         out[key] = np.asarray(out[key], dtype=np.int64)
     if out["runner_up"] is not None:

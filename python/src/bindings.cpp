@@ -275,7 +275,7 @@ PYBIND11_MODULE(_homap, m) {
       "infer_json",
       [](const Surface& a, const Surface& b, const InputMap& map, Index root_a, Index root_b,
          std::optional<VertexLoops> loops_a, std::optional<VertexLoops> loops_b, const std::string& objective,
-         const std::string& metric, double time_limit, double load_seconds, double map_seconds) {
+         const std::string& metric, double time_limit, int threads, double load_seconds, double map_seconds) {
         const auto t0 = std::chrono::steady_clock::now();
         if (a.genus() != b.genus())
           throw InputError("genus mismatch: A (" + a.source() + ") has genus " + std::to_string(a.genus()) +
@@ -288,6 +288,7 @@ PYBIND11_MODULE(_homap, m) {
         options.objective = parse_objective(objective);
         options.metric = parse_form_metric(metric);
         options.matching.time_limit = time_limit;
+        options.matching.threads = threads;
         InferResult r = infer_homology_map(a, b, map, options);
         // Same bookkeeping as `homap infer`: map construction counts as loading and as transport.
         r.timings.load = load_seconds + map_seconds;
@@ -301,12 +302,13 @@ PYBIND11_MODULE(_homap, m) {
   m.def(
       "solve",
       [](Eigen::MatrixXd gram, Eigen::MatrixXd target, MatrixXi omega_a, MatrixXi omega_b, double time_limit,
-         bool runner_up, double runner_up_gap) {
+         bool runner_up, double runner_up_gap, int threads) {
         MatchingProblem problem{std::move(gram), std::move(target), std::move(omega_a), std::move(omega_b)};
         MatchingOptions options;
         options.time_limit = time_limit;
         options.runner_up = runner_up;
         options.runner_up_gap = runner_up_gap;
+        options.threads = threads;
         MatchingResult r;
         {
           py::gil_scoped_release release;
@@ -335,7 +337,7 @@ PYBIND11_MODULE(_homap, m) {
         return out;
       },
       py::arg("gram"), py::arg("target"), py::arg("omega_a"), py::arg("omega_b"), py::arg("time_limit") = 60.0,
-      py::arg("runner_up") = true, py::arg("runner_up_gap") = 4.0);
+      py::arg("runner_up") = true, py::arg("runner_up_gap") = 4.0, py::arg("threads") = 0);
   m.def("matching_objective", [](Eigen::MatrixXd gram, Eigen::MatrixXd target, const MatrixXi& cohomology_map) {
     const MatchingProblem problem{std::move(gram), std::move(target), {}, {}};
     return matching_objective(problem, cohomology_map);

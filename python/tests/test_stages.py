@@ -184,6 +184,21 @@ def test_solve_flags_uninformative_columns():
     assert homap.solve(np.eye(4), np.eye(4), J, J)["uninformative_columns"] == []
 
 
+def test_solve_thread_count_changes_nothing_but_time():
+    # A genus-3 target with noise: the root's subtrees are searched in parallel, reproducibly.
+    rng = np.random.default_rng(7)
+    n = 6
+    J = np.block([[np.zeros((3, 3)), np.eye(3)], [-np.eye(3), np.zeros((3, 3))]]).astype(int)
+    Q = rng.normal(size=(n, n))
+    G = Q @ Q.T + n * np.eye(n)
+    C = np.eye(n) + 0.4 * rng.normal(size=(n, n))
+    outs = [homap.solve(G, C, J, J, time_limit=30, threads=t) for t in (1, 2)]
+    assert outs[0]["status"] == outs[1]["status"] == "optimal"
+    assert outs[0]["nodes"] == outs[1]["nodes"]
+    assert (outs[0]["cohomology_map"] == outs[1]["cohomology_map"]).all()
+    assert outs[0]["objective"] == outs[1]["objective"]
+
+
 def test_solve_reproduces_infer(example):
     cli = example["cli"]
     out = homap.solve(np.array(cli["solver"]["gram"]), np.array(cli["unconstrained_cohomology_map"]),

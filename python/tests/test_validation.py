@@ -352,3 +352,11 @@ J = np.array([[0, 1], [-1, 0]])
 def test_solve_validation(args, message):
     with pytest.raises(ValueError, match=message):
         homap.solve(*args)
+
+
+@pytest.mark.parametrize("threads,message", [(-1, "threads: -1 is below"), (1.5, "threads: expected an integer")])
+def test_solve_and_infer_threads_validation(threads, message, pair):
+    with pytest.raises(ValueError, match=message):
+        homap.solve(np.eye(2), np.eye(2), J, J, threads=threads)
+    with pytest.raises(ValueError, match=message):
+        homap.infer(*pair, v2v=identity_v2v(pair), threads=threads)

@@ -141,6 +141,21 @@ TEST_F(SolveCli, BadInputsExitTwoWithoutOutput) {
   EXPECT_EQ(homap("solve " + (dir_ / "broken.json").string(), dir_).exit_code, 2);
   EXPECT_EQ(homap("solve " + (dir_ / "absent.json").string(), dir_).exit_code, 2);
   EXPECT_EQ(homap("solve " + write(instance()).string() + " --time-limit -1", dir_).exit_code, 2);
+  EXPECT_EQ(homap("solve " + write(instance()).string() + " --threads -1", dir_).exit_code, 2);
+  EXPECT_EQ(homap("solve " + write(instance()).string() + " --threads two", dir_).exit_code, 2);
+}
+
+TEST_F(SolveCli, ThreadCountGivesTheSameResult) {
+  const fs::path in = write(instance());
+  json results[2];
+  for (int t = 0; t < 2; ++t) {
+    const fs::path out = dir_ / ("result" + std::to_string(t) + ".json");
+    const CliRun r = homap("solve " + in.string() + " -o " + out.string() + " --threads " + std::to_string(t + 1), dir_);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    results[t] = json::parse(std::ifstream(out));
+  }
+  for (const char* key : {"cohomology_map", "objective", "nodes", "runner_up", "status"})
+    EXPECT_EQ(results[0][key], results[1][key]) << key;
 }
 
 }  // namespace
