@@ -47,7 +47,8 @@ constexpr int kSplitColumns = 3;      // excess split from this many free column
 constexpr double kSplitGain = 1.0;    // ... when its children count is below this fraction of one column's
 constexpr double kSplitClear = 4.0;
 constexpr size_t kSubtreeWindow = 16;  // root subtree k starts from the incumbents committed before k − this
-constexpr long long kHeuristicsLag = 2000;  // effort committed before a heuristics pause's incumbents enter   // ... chosen without counting one column's when listed points say so
+constexpr long long kHeuristicsLag = 2000;     // effort committed before a heuristics pause's incumbents enter,
+constexpr long long kHeuristicsLagFactor = 3;  // ... and at least this times the pause's own effort   // ... chosen without counting one column's when listed points say so
 
 struct Candidates {
   VectorXl z0;              // a point of the coset z0 + L_F
@@ -288,6 +289,7 @@ class Solver {
   bool worker_ = false;  // a worker copy: no heuristics pauses, no progress reports
   bool in_subtrees_ = false;  // searching the root's subtrees: heuristics pauses come between commits
   int threads_ = 1;
+  std::atomic<long long>* effort_out_ = nullptr;  // a heuristics pause's copy publishes its effort here
 
   bool has_best() const { return std::isfinite(best_objective()); }
   double best_objective() const { return inc_->best_objective.load(std::memory_order_relaxed); }
@@ -319,6 +321,7 @@ class Solver {
     if (!ignore_limit_ && stop_->load(std::memory_order_relaxed)) timed_out_ = true;
     if (timed_out_) *stop_ = true;  // the other threads stop at their next tick
     ++ticks_;
+    if (effort_out_) effort_out_->store(effort(), std::memory_order_relaxed);
     if (!worker_ && !in_subtrees_ && pause_due()) improve_incumbent();
     report_progress(false);
     return timed_out_;
@@ -1382,8 +1385,10 @@ class Solver {
     struct Pause {
       std::unique_ptr<Solver> solver;
       std::thread thread;
-      long long merge_at = 0;
+      long long launched = 0;  // committed effort at the launch
       bool first = false;
+      std::atomic<long long> effort{0};  // the heuristics' effort so far (only grows)
+      std::atomic<bool> finished{false};
     };
     std::optional<Pause> pause;
     auto merge_pause = [&] {
@@ -1406,20 +1411,37 @@ class Solver {
         ticks_ += res.ticks;
         timed_out_ = timed_out_ || res.timed_out;
         tick();  // the main solver's clock and progress report
-        if (pause && effort() >= pause->merge_at) merge_pause();
+        // A pause's incumbents enter at the first commit with effort >= launch + max(lag, factor · its own
+        // effort E): reproducible, and the search rarely waits for it. While it runs, E so far bounds the merge
+        // point from below; only when the search gets there first does the committer wait.
+        while (pause) {
+          const bool finished = pause->finished.load(std::memory_order_acquire);
+          const long long e = pause->effort.load(std::memory_order_relaxed);
+          if (effort() < pause->launched + std::max(kHeuristicsLag, kHeuristicsLagFactor * e)) break;
+          if (finished) {
+            merge_pause();
+            break;
+          }
+          std::this_thread::sleep_for(std::chrono::microseconds(200));
+        }
         if (!pause && pause_due()) {  // from the incumbents as committed so far
           pause_at_ = kInf;
           pause_nodes_ = LLONG_MAX;
           pause.emplace();
           pause->first = pauses_++ == 0;
-          pause->merge_at = effort() + kHeuristicsLag;
+          pause->launched = effort();
           pause->solver = worker_copy();
-          Solver& h = *pause->solver;
-          const bool first = pause->first;
+          Pause& p = *pause;
+          p.solver->effort_out_ = &p.effort;
+          auto heuristics = [&p] {
+            p.solver->run_heuristics(p.first);
+            p.effort = p.solver->effort();
+            p.finished.store(true, std::memory_order_release);
+          };
           if (threads_ > 1)
-            pause->thread = std::thread([&h, first] { h.run_heuristics(first); });
+            p.thread = std::thread(heuristics);
           else
-            h.run_heuristics(first);
+            heuristics();
         }
         Snapshot state = snapshot();
         lock.lock();
@@ -1443,7 +1465,7 @@ class Solver {
           lock.unlock();
           worker.restart_from(start);
           try {
-            task(worker, k);
+            if (!worker.tick()) task(worker, k);  // after the time limit only the commits remain
           } catch (...) {
             res.error = std::current_exception();
           }
