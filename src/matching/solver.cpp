@@ -37,6 +37,7 @@ constexpr int kDiveWidth = 32;        // children tried per level by the heurist
 constexpr size_t kScreenScan = 48;    // list entries scanned per column when screening a child
 constexpr double kGrace = 0.02;       // seconds past the limit the fallback's local search may use
 constexpr size_t kPairList = 32;      // list entries per column that the pair bound combines
+constexpr double kPairReach = 1.5;   // pair-bound lists reach this times the excess at which pairs prune
 constexpr double kPairSlack = 1.0;    // pair bound only where the column bound leaves this slack (units of s)
 constexpr int kPairOthersAll = 12;    // up to this many free columns, every column's budget uses pairs
 constexpr long long kPauseNodes = 500;  // search effort before a hard instance's first heuristics pause
@@ -1036,7 +1037,12 @@ class Solver {
     std::vector<std::vector<i64>> kpoints(r);  // Kᵀ a for the prefix points a
     for (int i = 0; i < r; ++i) {
       Candidates& c = node.cand[i];
-      ensure(node, i, thr - (total - c.lower()), kPairList, 2, kBaseCap);
+      // Entries far above the column bound rarely decide a pair (the bound prunes once the pairs average an
+      // excess of 2(thr − total)/r): lists reach 1.5 times that, at least half the slack (g = 4, σ = 0.6:
+      // −25–35 % enumeration, same nodes, −20 % time; genus 16, σ ≤ 0.2: up to +35 % nodes, same time).
+      const double radius =
+          std::min(thr - (total - c.lower()), c.lower() + std::max(0.5, kPairReach * 2 / r) * (thr - total));
+      ensure(node, i, radius, kPairList, 2, kBaseCap);
       if (timed_out_) return true;
       len[i] = std::min(c.size(), kPairList);
       beyond[i] = len[i] < c.size() ? c.cost[len[i]] : c.frontier;
