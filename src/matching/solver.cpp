@@ -38,6 +38,7 @@ constexpr size_t kScreenScan = 48;    // list entries scanned per column when sc
 constexpr double kGrace = 0.02;       // seconds past the limit the fallback's local search may use
 constexpr size_t kPairList = 32;      // list entries per column that the pair bound combines
 constexpr double kPairReach = 1.5;   // pair-bound lists reach this times the excess at which pairs prune
+constexpr int kPairReachColumns = 8;  // ... at up to this many free columns
 constexpr double kPairSlack = 1.0;    // pair bound only where the column bound leaves this slack (units of s)
 constexpr int kPairOthersAll = 12;    // up to this many free columns, every column's budget uses pairs
 constexpr long long kPauseNodes = 500;  // search effort before a hard instance's first heuristics pause
@@ -1038,10 +1039,11 @@ class Solver {
     for (int i = 0; i < r; ++i) {
       Candidates& c = node.cand[i];
       // Entries far above the column bound rarely decide a pair (the bound prunes once the pairs average an
-      // excess of 2(thr − total)/r): lists reach 1.5 times that, at least half the slack (g = 4, σ = 0.6:
-      // −25–35 % enumeration, same nodes, −20 % time; genus 16, σ ≤ 0.2: up to +35 % nodes, same time).
-      const double radius =
-          std::min(thr - (total - c.lower()), c.lower() + std::max(0.5, kPairReach * 2 / r) * (thr - total));
+      // excess of 2(thr − total)/r): with few free columns lists reach 1.5 times that, at least half the slack
+      // (g = 4, σ = 0.6: −25–35 % enumeration, same nodes, −20 % time). With more, the whole budget (genus 16,
+      // σ = 0.1: +35 % nodes otherwise).
+      const double reach = r <= kPairReachColumns ? std::max(0.5, kPairReach * 2 / r) : 1.0;
+      const double radius = std::min(thr - (total - c.lower()), c.lower() + reach * (thr - total));
       ensure(node, i, radius, kPairList, 2, kBaseCap);
       if (timed_out_) return true;
       len[i] = std::min(c.size(), kPairList);
@@ -1273,7 +1275,10 @@ class Solver {
         ensure(node, i, kInf, 2, 2, kBaseCap * 4);  // a second entry only ranks columns: capped
         count = 0;
       } else {
-        ensure(node, i, budgets[i], SIZE_MAX, 2, kBaseCap);
+        // Only a column with at most min(best count, split count) candidates can be chosen: listing one more
+        // than that settles it (the same choices as counting every column to its budget, far less listing).
+        const double enough = std::min(best_count, split_count);
+        ensure(node, i, budgets[i], enough < 1e15 ? static_cast<size_t>(enough) + 1 : SIZE_MAX, 2, kBaseCap);
         count = count_below(i, budgets[i], 1e6);
       }
       if (timed_out_) return;
