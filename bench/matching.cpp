@@ -71,11 +71,11 @@ int main(int argc, char** argv) {
   std::printf("instances per cell: %d, time limit %.1f s, runner-up %s, threads %d (0: one per core)\n\n", instances,
               time_limit, runner_up ? "on (gap 4s, extra budget 2 s)" : "off", threads);
   std::printf("| g | sigma | proven | t_proof med | t_proof max | t_total med | t_total max | nodes med | nodes max "
-              "| <= planted | cert. gap med (unproven) | runner-up found |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "| <= planted | obj/planted med | obj/planted max | cert. gap med (unproven) | runner-up found |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int g : genera)
     for (double sigma : sigmas) {
-      std::vector<double> t_proof, t_total, nodes, gaps;
+      std::vector<double> t_proof, t_total, nodes, gaps, ratios;
       int proven = 0, le_planted = 0, ru = 0;
       for (int k = 0; k < instances; ++k) {
         const unsigned long long seed = 7919ull * g + 104729ull * k + static_cast<unsigned long long>(1000 * (sigma + 2));
@@ -97,7 +97,9 @@ int main(int argc, char** argv) {
         t_total.push_back(r.seconds);
         nodes.push_back(static_cast<double>(r.nodes));
         if (!opt) gaps.push_back((r.objective - r.lower_bound) / std::max(r.objective, 1e-12));
-        le_planted += r.objective <= homap::matching_objective(inst.problem, inst.planted) + 1e-9;
+        const double planted = homap::matching_objective(inst.problem, inst.planted);
+        le_planted += r.objective <= planted + 1e-9;
+        ratios.push_back(r.objective / std::max(planted, 1e-12));
         ru += r.runner_up.has_value();
       }
       char sig[16];
@@ -105,10 +107,10 @@ int main(int argc, char** argv) {
       else std::snprintf(sig, sizeof sig, "%.2f", sigma);
       char gap[32] = "-";
       if (!gaps.empty()) std::snprintf(gap, sizeof gap, "%.0f%%", 100 * median(gaps));
-      std::printf("| %d | %s | %d/%d | %s | %s | %s | %s | %.0f | %.0f | %d/%d | %s | %d/%d |\n", g, sig, proven,
-                  instances, ms(median(t_proof)).c_str(), ms(maximum(t_proof)).c_str(), ms(median(t_total)).c_str(),
-                  ms(maximum(t_total)).c_str(), median(nodes), maximum(nodes), le_planted, instances, gap, ru,
-                  instances);
+      std::printf("| %d | %s | %d/%d | %s | %s | %s | %s | %.0f | %.0f | %d/%d | %.2f | %.2f | %s | %d/%d |\n", g, sig,
+                  proven, instances, ms(median(t_proof)).c_str(), ms(maximum(t_proof)).c_str(),
+                  ms(median(t_total)).c_str(), ms(maximum(t_total)).c_str(), median(nodes), maximum(nodes),
+                  le_planted, instances, median(ratios), maximum(ratios), gap, ru, instances);
       std::fflush(stdout);
     }
   return 0;

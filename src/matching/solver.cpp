@@ -1464,7 +1464,8 @@ class Solver {
       committing = false;
     };
     auto loop = [&](Solver& worker) {
-      for (size_t k; (k = next.fetch_add(1)) < count;) {
+      // Past the time limit the remaining subtrees are skipped (a last level can have 10⁵ of them).
+      for (size_t k; !stop_->load(std::memory_order_relaxed) && (k = next.fetch_add(1)) < count;) {
         std::unique_lock<std::mutex> lock(mutex);
         const size_t base = k > kSubtreeWindow ? k - kSubtreeWindow : 0;
         committed_more.wait(lock, [&] { return committed >= base || failure; });
@@ -1476,7 +1477,7 @@ class Solver {
           lock.unlock();
           worker.restart_from(start);
           try {
-            if (!worker.tick()) task(worker, k);  // after the time limit only the commits remain
+            task(worker, k);
           } catch (...) {
             res.error = std::current_exception();
           }
@@ -1509,6 +1510,14 @@ class Solver {
     for (int t = 1; t < threads; ++t) pool.emplace_back(guarded, std::ref(*workers[t]));
     guarded(*workers[0]);
     for (auto& thread : pool) thread.join();
+    for (size_t k = committed; k < count && !failure; ++k) {  // finished after a stop, waiting for earlier ones
+      const Result& res = results[k];
+      if (!res.done) continue;
+      for (const Solution& found : res.accepted) insert(found.M, found.objective);
+      nodes_ += res.nodes;
+      ticks_ += res.ticks;
+      timed_out_ = timed_out_ || res.timed_out;
+    }
     if (pause) merge_pause();  // a pause still running when the subtrees ran out
     in_subtrees_ = false;
     if (crash) std::rethrow_exception(crash);
