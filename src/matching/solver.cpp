@@ -1409,6 +1409,12 @@ class Solver {
       pause.reset();
     };
     in_subtrees_ = true;
+    auto take = [&](const Result& res) {  // a subtree's incumbents and counts into this solver
+      for (const Solution& found : res.accepted) insert(found.M, found.objective);
+      nodes_ += res.nodes;
+      ticks_ += res.ticks;
+      timed_out_ = timed_out_ || res.timed_out;
+    };
 
     // Commits finished subtrees in order; the caller holds `lock`, released while a commit runs.
     auto advance = [&](std::unique_lock<std::mutex>& lock) {
@@ -1417,10 +1423,7 @@ class Solver {
       while (committed < count && results[committed].done && !failure) {
         Result& res = results[committed];
         lock.unlock();
-        for (const Solution& found : res.accepted) insert(found.M, found.objective);
-        nodes_ += res.nodes;
-        ticks_ += res.ticks;
-        timed_out_ = timed_out_ || res.timed_out;
+        take(res);
         tick();  // the main solver's clock and progress report
         // A pause's incumbents enter at the first commit with effort >= launch + max(lag, factor · its own
         // effort E): reproducible, and the search rarely waits for it. While it runs, E so far bounds the merge
@@ -1468,7 +1471,7 @@ class Solver {
       for (size_t k; !stop_->load(std::memory_order_relaxed) && (k = next.fetch_add(1)) < count;) {
         std::unique_lock<std::mutex> lock(mutex);
         const size_t base = k > kSubtreeWindow ? k - kSubtreeWindow : 0;
-        committed_more.wait(lock, [&] { return committed >= base || failure; });
+        committed_more.wait(lock, [&] { return committed >= base || failure || stop_->load(); });
         Result res;
         if (!failure) {
           auto at = std::upper_bound(snapshots.begin(), snapshots.end(), base,
@@ -1501,23 +1504,23 @@ class Solver {
     auto guarded = [&](Solver& worker) {
       try {
         loop(worker);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(crash_mutex);
-        if (!crash) crash = std::current_exception();
-        *stop_ = true;
+      } catch (...) {  // the commits may have stopped with it: wake every waiting worker
+        {
+          std::lock_guard<std::mutex> lock(crash_mutex);
+          if (!crash) crash = std::current_exception();
+        }
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          *stop_ = true;
+        }
+        committed_more.notify_all();
       }
     };
     for (int t = 1; t < threads; ++t) pool.emplace_back(guarded, std::ref(*workers[t]));
     guarded(*workers[0]);
     for (auto& thread : pool) thread.join();
-    for (size_t k = committed; k < count && !failure; ++k) {  // finished after a stop, waiting for earlier ones
-      const Result& res = results[k];
-      if (!res.done) continue;
-      for (const Solution& found : res.accepted) insert(found.M, found.objective);
-      nodes_ += res.nodes;
-      ticks_ += res.ticks;
-      timed_out_ = timed_out_ || res.timed_out;
-    }
+    for (size_t k = committed; k < count && !failure; ++k)  // finished after a stop, waiting for earlier ones
+      if (results[k].done) take(results[k]);
     if (pause) merge_pause();  // a pause still running when the subtrees ran out
     in_subtrees_ = false;
     if (crash) std::rethrow_exception(crash);
