@@ -32,6 +32,7 @@ struct MatchingOptions {
   /// node counts are the same for every thread count (subtrees start from incumbents committed in order), so
   /// only the time differs. Heuristics pauses run on one more thread beside them when threads > 1.
   int threads = 0;
+  static constexpr int kMaxThreads = 1024;  ///< larger counts are rejected
   /// Called now and then during long solves (elapsed seconds, best objective, lower bound, nodes).
   std::function<void(double, double, double, long long)> progress;
 };

@@ -382,7 +382,7 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
         raise ValueError(f"metric: expected 'edges' or 'hodge', got {metric!r}")
     time_limit = _v.real(time_limit, "time_limit", 0)
     smoothness = _v.real(smoothness, "smoothness", 0)
-    threads = _v.integer(threads, "threads", 0, 1 << 16)
+    threads = _v.integer(threads, "threads", 0, 1025)
 
     a = _surface(VA, FA, "A")
     b = _surface(VB, FB, "B")
@@ -448,7 +448,7 @@ def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True, runner_up_gap=4
             raise ValueError(f"{name}: not antisymmetric")
     time_limit = _v.real(time_limit, "time_limit", 0)
     runner_up_gap = _v.real(runner_up_gap, "runner_up_gap", 0)
-    threads = _v.integer(threads, "threads", 0, 1 << 16)
+    threads = _v.integer(threads, "threads", 0, 1025)
     out = _homap.solve(G, C, omega_a, omega_b, time_limit, bool(runner_up), runner_up_gap, threads)
     for key in ("cohomology_map", "homology_map"):
         out[key] = np.asarray(out[key], dtype=np.int64)

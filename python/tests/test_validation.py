@@ -354,7 +354,8 @@ def test_solve_validation(args, message):
         homap.solve(*args)
 
 
-@pytest.mark.parametrize("threads,message", [(-1, "threads: -1 is below"), (1.5, "threads: expected an integer")])
+@pytest.mark.parametrize("threads,message", [(-1, "threads: -1 is below"), (1.5, "threads: expected an integer"),
+                                             (1025, "threads: 1025 is out of range")])
 def test_solve_and_infer_threads_validation(threads, message, pair):
     with pytest.raises(ValueError, match=message):
         homap.solve(np.eye(2), np.eye(2), J, J, threads=threads)

@@ -134,7 +134,9 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
   if (!(options.runner_up_gap >= 0) || !std::isfinite(options.runner_up_gap))
     throw InputError("matching: runner_up_gap must be finite and >= 0");
   if (!(options.runner_up_time_limit >= 0)) throw InputError("matching: runner_up_time_limit must be >= 0");
-  if (options.threads < 0) throw InputError("matching: threads must be >= 0 (0: one per core)");
+  if (options.threads < 0 || options.threads > MatchingOptions::kMaxThreads)
+    throw InputError("matching: threads must be between 0 (one per core) and " +
+                     std::to_string(MatchingOptions::kMaxThreads) + ", got " + std::to_string(options.threads));
 
   MatchingResult result;
   if (n == 0) return result;  // genus 0: the empty map is the only one

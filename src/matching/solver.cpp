@@ -13,6 +13,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <cmath>
 #include <limits>
@@ -1452,10 +1453,13 @@ class Solver {
             p.effort = p.solver->effort();
             p.finished.store(true, std::memory_order_release);
           };
-          if (threads_ > 1)
-            p.thread = std::thread(heuristics);
-          else
-            heuristics();
+          bool started = false;
+          if (threads_ > 1) try {
+              p.thread = std::thread(heuristics);
+              started = true;
+            } catch (const std::system_error&) {  // no thread to be had: run it here (same schedule)
+            }
+          if (!started) heuristics();
         }
         Snapshot state = snapshot();
         lock.lock();
@@ -1516,7 +1520,11 @@ class Solver {
         committed_more.notify_all();
       }
     };
-    for (int t = 1; t < threads; ++t) pool.emplace_back(guarded, std::ref(*workers[t]));
+    for (int t = 1; t < threads; ++t) try {
+        pool.emplace_back(guarded, std::ref(*workers[t]));
+      } catch (const std::system_error&) {  // the system gives no more threads: the started ones do the work
+        break;
+      }
     guarded(*workers[0]);
     for (auto& thread : pool) thread.join();
     for (size_t k = committed; k < count && !failure; ++k)  // finished after a stop, waiting for earlier ones

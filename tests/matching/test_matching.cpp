@@ -474,6 +474,10 @@ TEST(MatchingInput, RejectsNegativeThreadCount) {
   MatchingOptions options;
   options.threads = -1;
   EXPECT_THROW(solve_symplectic_matching(inst.problem, options), InputError);
+  options.threads = MatchingOptions::kMaxThreads + 1;
+  EXPECT_THROW(solve_symplectic_matching(inst.problem, options), InputError);
+  options.threads = MatchingOptions::kMaxThreads;  // accepted (at most one thread per root subtree is started)
+  expect_valid(inst.problem, solve_symplectic_matching(inst.problem, options));
 }
 
 TEST(Matching, RunnerUpOffProvesOnlyTheOptimum) {
