@@ -278,7 +278,6 @@ class Solver {
   long long ticks_ = 0;                // tick() calls
   long long effort() const { return nodes_ + ticks_ / kTicksPerNode; }  // deterministic, unlike the clock
   int pauses_ = 0;
-  // Incumbents, shared with the worker copies of the solver that search the root's subtrees in parallel.
   // Incumbents. The workers that search the root's subtrees each keep their own, merged in order at commits.
   struct Incumbents {
     std::mutex mutex;
@@ -480,13 +479,14 @@ class Solver {
     auto& best = sh.best;
     auto& second = sh.second;
     if ((best && best->M == M) || (second && second->M == M)) return false;
-    bool better = false;
-    if (!best || obj < best->objective) {
+    const bool better = !best || obj < best->objective;
+    if (better) {
       second = std::move(best);
       best = Solution{M, obj};
-      better = true;
     } else if (!second || obj < second->objective) {
       second = Solution{M, obj};
+    } else {
+      return false;
     }
     sh.best_objective = best->objective;
     sh.second_objective = second ? second->objective : kInf;
@@ -1375,8 +1375,9 @@ class Solver {
   /// subtree k starts from the incumbents as they were once subtrees 0, …, k − kSubtreeWindow − 1 were
   /// committed (in order, each with the incumbents it found), so its search depends neither on timing nor on
   /// the number of threads. A heuristics pause starts at a commit, from the incumbents then, on its own thread
-  /// beside the workers, and its incumbents enter at the first commit kHeuristicsLag effort later (or at the
-  /// end). After an exception in subtree k, later subtrees are not committed and it is rethrown.
+  /// beside the workers, and its incumbents enter at the first commit max(kHeuristicsLag, kHeuristicsLagFactor ×
+  /// its own effort) later (or at the end). Past the time limit the remaining subtrees are skipped. After an
+  /// exception in subtree k, later subtrees are not committed and it is rethrown.
   template <class Task>
   void search_subtrees(size_t count, Task&& task) {
     if (count == 0) return;
