@@ -48,10 +48,10 @@ constexpr long long kTicksPerNode = 10;  // effort = nodes + clock checks / this
 constexpr size_t kNeighbourhoods = 3000;  // subsets of columns re-solved per size and pass (then sampled)
 constexpr int kSplitColumns = 3;      // excess split from this many free columns
 constexpr double kSplitGain = 1.0;    // ... when its children count is below this fraction of one column's
-constexpr double kSplitClear = 4.0;
+constexpr double kSplitClear = 4.0;   // ... chosen without counting one column's when listed points say so
 constexpr size_t kSubtreeWindow = 16;  // root subtree k starts from the incumbents committed before k − this
 constexpr long long kHeuristicsLag = 2000;     // effort committed before a heuristics pause's incumbents enter,
-constexpr long long kHeuristicsLagFactor = 3;  // ... and at least this times the pause's own effort   // ... chosen without counting one column's when listed points say so
+constexpr long long kHeuristicsLagFactor = 3;  // ... and at least this times the pause's own effort
 
 struct Candidates {
   VectorXl z0;              // a point of the coset z0 + L_F
@@ -334,11 +334,16 @@ class Solver {
   /// threshold that can only have dropped: a narrow beam and neighbourhood search, then after 10x the effort
   /// (or at 50 %) wider beams. Triggering by effort, not the clock, keeps proven runs reproducible.
   void improve_incumbent() {
-    pause_at_ = kInf;
-    pause_nodes_ = LLONG_MAX;
-    const bool first = pauses_++ == 0;
+    const bool first = start_pause();
     run_heuristics(first);
     schedule_second_pause(first);
+  }
+
+  /// No further pause until one is scheduled; true for the first pause.
+  bool start_pause() {
+    pause_at_ = kInf;
+    pause_nodes_ = LLONG_MAX;
+    return pauses_++ == 0;
   }
 
   bool pause_due() const {
@@ -1381,12 +1386,6 @@ class Solver {
   template <class Task>
   void search_subtrees(size_t count, Task&& task) {
     if (count == 0) return;
-    struct Result {
-      std::vector<Solution> accepted;
-      long long nodes = 0, ticks = 0;
-      bool timed_out = false, done = false;
-      std::exception_ptr error;
-    };
     std::vector<Result> results(count);
     std::vector<std::pair<size_t, Snapshot>> snapshots{{0, snapshot()}};  // (commits, incumbents) on change
     std::mutex mutex;
@@ -1406,17 +1405,11 @@ class Solver {
     std::optional<Pause> pause;
     auto merge_pause = [&] {
       if (pause->thread.joinable()) pause->thread.join();
-      absorb(*pause->solver);
+      take(pause->solver->harvest());
       schedule_second_pause(pause->first);
       pause.reset();
     };
     in_subtrees_ = true;
-    auto take = [&](const Result& res) {  // a subtree's incumbents and counts into this solver
-      for (const Solution& found : res.accepted) insert(found.M, found.objective);
-      nodes_ += res.nodes;
-      ticks_ += res.ticks;
-      timed_out_ = timed_out_ || res.timed_out;
-    };
 
     // Commits finished subtrees in order; the caller holds `lock`, released while a commit runs.
     auto advance = [&](std::unique_lock<std::mutex>& lock) {
@@ -1441,10 +1434,8 @@ class Solver {
           std::this_thread::sleep_for(std::chrono::microseconds(200));
         }
         if (!pause && pause_due()) {  // from the incumbents as committed so far
-          pause_at_ = kInf;
-          pause_nodes_ = LLONG_MAX;
           pause.emplace();
-          pause->first = pauses_++ == 0;
+          pause->first = start_pause();
           pause->launched = effort();
           pause->solver = worker_copy();
           Pause& p = *pause;
@@ -1484,15 +1475,14 @@ class Solver {
           const Snapshot start = std::prev(at)->second;
           lock.unlock();
           worker.restart_from(start);
+          std::exception_ptr error;
           try {
             task(worker, k);
           } catch (...) {
-            res.error = std::current_exception();
+            error = std::current_exception();
           }
-          res.accepted = std::move(worker.inc_->accepted);
-          res.nodes = worker.nodes_;
-          res.ticks = worker.ticks_;
-          res.timed_out = worker.timed_out_;
+          res = worker.harvest();
+          res.error = error;
           lock.lock();
         }
         res.done = true;
@@ -1538,6 +1528,13 @@ class Solver {
 
   using Snapshot = std::pair<std::optional<Solution>, std::optional<Solution>>;  // best, second
 
+  struct Result {  // of a root subtree or a heuristics pause searched by a worker copy
+    std::vector<Solution> accepted;
+    long long nodes = 0, ticks = 0;
+    bool timed_out = false, done = false;
+    std::exception_ptr error;
+  };
+
   Snapshot snapshot() const {
     std::lock_guard<std::mutex> lock(inc_->mutex);
     return {inc_->best, inc_->second};
@@ -1572,14 +1569,22 @@ class Solver {
     nodes_ = ticks_ = 0;
   }
 
-  /// Takes over what a worker copy found and counted.
-  void absorb(Solver& w) {
-    for (const Solution& found : w.inc_->accepted) insert(found.M, found.objective);
-    w.inc_->accepted.clear();
-    nodes_ += w.nodes_;
-    ticks_ += w.ticks_;
-    w.nodes_ = w.ticks_ = 0;
-    timed_out_ = timed_out_ || w.timed_out_;
+  /// What a worker copy found and counted since restart_from (its log is moved out).
+  Result harvest() {
+    Result res;
+    res.accepted = std::move(inc_->accepted);
+    res.nodes = nodes_;
+    res.ticks = ticks_;
+    res.timed_out = timed_out_;
+    return res;
+  }
+
+  /// Takes over a worker's result: its incumbents in the order found, its counts, its time-out.
+  void take(const Result& res) {
+    for (const Solution& found : res.accepted) insert(found.M, found.objective);
+    nodes_ += res.nodes;
+    ticks_ += res.ticks;
+    timed_out_ = timed_out_ || res.timed_out;
   }
 };
 
