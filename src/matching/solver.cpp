@@ -27,6 +27,7 @@
 #include "homap/matching.h"
 #include "matching/assignment.h"
 #include "matching/lattice.h"
+#include "matching/projection.h"
 #include "matching/solver.h"
 
 namespace homap::matching_detail {
@@ -52,6 +53,9 @@ constexpr double kSplitClear = 4.0;   // ... chosen without counting one column'
 constexpr size_t kSubtreeWindow = 16;  // root subtree k starts from the incumbents committed before k − this
 constexpr long long kHeuristicsLag = 2000;     // effort committed before a heuristics pause's incumbents enter,
 constexpr long long kHeuristicsLagFactor = 3;  // ... and at least this times the pause's own effort
+constexpr double kProjectionMerit = 100;     // weight (units of s) of ‖Sᵀ K S − T‖ in the projection's merit
+constexpr double kProjectedShare = 0.5;      // of the remaining time for the projected target's search
+constexpr long long kProjectedEffort = 50000;  // ... and at most this effort (reproducible when it binds)
 
 struct Candidates {
   VectorXl z0;              // a point of the coset z0 + L_F
@@ -195,8 +199,9 @@ class Solver {
     lower_ = std::min(base, best_objective());
     const bool hard = !timed_out_ && best_objective() - base > kPairSlack * s_;
     if (hard) {
-      pause_nodes_ = kPauseNodes;
-      pause_at_ = 0.25 * opt_.time_limit;
+      if (!projected_) search_projected_target();
+      pause_nodes_ = effort() + kPauseNodes;
+      pause_at_ = elapsed() + 0.25 * std::max(0.0, opt_.time_limit - elapsed());
     }
     bool optimum_proven = false;
     bool runner_up_proven = false;
@@ -289,6 +294,9 @@ class Solver {
   std::shared_ptr<Incumbents> inc_;
   std::shared_ptr<std::atomic<bool>> stop_;  // some thread ran out of time: all stop
   bool worker_ = false;  // a worker copy: no heuristics pauses, no progress reports
+  bool projected_ = false;  // searching the projected target (search_projected_target): no nested one
+  long long effort_limit_ = LLONG_MAX;  // stop (like a time-out) once the committed effort reaches it
+  bool effort_stopped_ = false;         // ... and drop whatever finished after that commit
   bool in_subtrees_ = false;  // searching the root's subtrees: heuristics pauses come between commits
   int threads_ = 1;
   std::atomic<long long>* effort_out_ = nullptr;  // a heuristics pause's copy publishes its effort here
@@ -321,12 +329,42 @@ class Solver {
     if (t > opt_.time_limit && !ignore_limit_) timed_out_ = true;
     if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
     if (!ignore_limit_ && stop_->load(std::memory_order_relaxed)) timed_out_ = true;
+    if (!worker_ && effort() >= effort_limit_) timed_out_ = effort_stopped_ = true;  // at a commit: reproducible
     if (timed_out_) *stop_ = true;  // the other threads stop at their next tick
     ++ticks_;
     if (effort_out_) effort_out_->store(effort(), std::memory_order_relaxed);
     if (!worker_ && !in_subtrees_ && pause_due()) improve_incumbent();
     report_progress(false);
     return timed_out_;
+  }
+
+  /// On a hard instance, first searches the target moved onto the real symplectic group (nearest to C from
+  /// the incumbent, projection.h) with a share of the time and effort, and takes every matrix that search
+  /// accepted as an incumbent (objective on C). The projected target drops the normal part of the noise,
+  /// so its optimum is found with far less search and is, up to second order, near-optimal for C too.
+  void search_projected_target() {
+    const auto projection = nearest_real_symplectic(G_, C_, K_.cast<double>(), T_.cast<double>(),
+                                                    best_matrix().cast<double>(), kProjectionMerit * s_);
+    if (!projection || !projection->S.allFinite()) return;
+    MatchingOptions options = opt_;
+    options.runner_up = false;
+    options.progress = nullptr;
+    options.time_limit = kProjectedShare * std::max(0.0, opt_.time_limit - elapsed());
+    Solver projected(G_, projection->S, K_, T_, options);
+    projected.projected_ = true;
+    projected.effort_limit_ = kProjectedEffort;
+    projected.inc_->log = true;
+    try {
+      projected.run();
+    } catch (const NumericalError&) {  // it keeps the incumbents it verified so far
+    }
+    for (const Solution& found : projected.inc_->accepted)
+      if (satisfies(found.M)) insert(found.M, objective(found.M));
+    MatrixXl polished = best_matrix();
+    if (local_search(polished, 200, opt_.time_limit + kGrace) && satisfies(polished))
+      insert(polished, objective(polished));
+    nodes_ += projected.nodes_;
+    ticks_ += projected.ticks_;
   }
 
   /// On a hard instance that slack deepening has not closed after kPauseNodes of effort (or 25 % of the time
@@ -1415,7 +1453,7 @@ class Solver {
     auto advance = [&](std::unique_lock<std::mutex>& lock) {
       if (committing) return;  // the committing thread picks this result up
       committing = true;
-      while (committed < count && results[committed].done && !failure) {
+      while (committed < count && results[committed].done && !failure && !effort_stopped_) {
         Result& res = results[committed];
         lock.unlock();
         take(res);
@@ -1518,8 +1556,14 @@ class Solver {
       }
     guarded(*workers[0]);
     for (auto& thread : pool) thread.join();
-    for (size_t k = committed; k < count && !failure; ++k)  // finished after a stop, waiting for earlier ones
+    // Finished after a time-out, waiting for earlier ones (after an effort stop they are dropped: which
+    // of them finished depends on timing).
+    for (size_t k = committed; k < count && !failure && !effort_stopped_; ++k)
       if (results[k].done) take(results[k]);
+    if (pause && effort_stopped_) {
+      if (pause->thread.joinable()) pause->thread.join();
+      pause.reset();
+    }
     if (pause) merge_pause();  // a pause still running when the subtrees ran out
     in_subtrees_ = false;
     if (crash) std::rethrow_exception(crash);

@@ -1,0 +1,72 @@
+// Gauss–Newton SQP onto {S : Sᵀ K S = T}. With Y = Kᵀ S the linearized constraint Sᵀ K D + Dᵀ K S = −F
+// (F = Sᵀ K S − T) is W − Wᵀ = −F for W = Yᵀ D, so D = Y⁻ᵀ (X − F/2) with X symmetric and free; the
+// X minimizing ‖S + D − C‖²_G solves P X + X P = Q with P = Aᵀ G A, A = Y⁻ᵀ.
+#include "matching/projection.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <cmath>
+
+namespace homap::matching_detail {
+namespace {
+
+double distance(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C, const Eigen::MatrixXd& S) {
+  const Eigen::MatrixXd D = S - C;
+  return (D.transpose() * G * D).trace();
+}
+
+}  // namespace
+
+std::optional<RealProjection> nearest_real_symplectic(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C,
+                                                      const Eigen::MatrixXd& K, const Eigen::MatrixXd& T,
+                                                      const Eigen::MatrixXd& start, double mu, int max_steps) {
+  const Eigen::Index n = C.rows();
+  auto residual = [&](const Eigen::MatrixXd& S) { return (S.transpose() * K * S - T).norm(); };
+  auto merit = [&](const Eigen::MatrixXd& S) { return distance(G, C, S) + mu * residual(S); };
+  RealProjection out;
+  out.S = start;
+  double current = merit(out.S);
+  if (!std::isfinite(current)) return std::nullopt;
+  for (; out.steps < max_steps; ++out.steps) {
+    const Eigen::MatrixXd& S = out.S;
+    const Eigen::MatrixXd F = S.transpose() * K * S - T;
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K.transpose() * S);
+    if (!(std::abs(lu.determinant()) > 0) || lu.rcond() < 1e-12) return std::nullopt;
+    const Eigen::MatrixXd A = lu.inverse().transpose();
+    const Eigen::MatrixXd R0 = S - C - 0.5 * A * F;
+    const Eigen::MatrixXd GA = G * A;
+    const Eigen::MatrixXd P = A.transpose() * GA;
+    Eigen::MatrixXd Q = -(GA.transpose() * R0);
+    Q = (Q + Q.transpose()).eval();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (P + P.transpose()));
+    if (eig.info() != Eigen::Success) return std::nullopt;
+    const Eigen::MatrixXd& U = eig.eigenvectors();
+    const Eigen::VectorXd& lambda = eig.eigenvalues();
+    Eigen::MatrixXd X = U.transpose() * Q * U;
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j) X(i, j) /= lambda(i) + lambda(j);
+    const Eigen::MatrixXd D = A * (U * X * U.transpose() - 0.5 * F);
+    if (!D.allFinite()) return std::nullopt;
+    double alpha = 1;
+    Eigen::MatrixXd next = S + D;
+    double value = merit(next);
+    while (!(value < current) && alpha > 1e-4) {
+      alpha *= 0.5;
+      next = S + alpha * D;
+      value = merit(next);
+    }
+    if (!(value < current)) break;  // no descent left: converged as far as doubles tell
+    const double step = alpha * D.norm();
+    out.S = std::move(next);
+    current = value;
+    if (step <= 1e-10 * (1 + out.S.norm())) {
+      ++out.steps;
+      break;
+    }
+  }
+  out.distance = distance(G, C, out.S);
+  out.residual = residual(out.S);
+  return out;
+}
+
+}  // namespace homap::matching_detail

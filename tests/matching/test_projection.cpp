@@ -1,0 +1,132 @@
+// Tests of the projection of the target onto the real symplectic group (the exact search's primal guide):
+// known minimizers (a point already on the group, a point moved along the normal space), first-order
+// optimality and feasibility on planted instances, failure on a singular start, and the large-genus answers
+// it buys the solver.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <cmath>
+#include <random>
+
+#include "homap/matching.h"
+#include "matching/projection.h"
+
+namespace homap {
+namespace {
+using matching_detail::nearest_real_symplectic;
+
+// The solver's form of the constraint: Sᵀ K S = T with K = Ω_B⁻¹, T = Ω_A⁻¹ (both integer: Ω unimodular).
+struct Forms {
+  Eigen::MatrixXd K, T;
+};
+Forms forms(const MatchingProblem& p) {
+  return {p.omega_b.cast<double>().inverse().eval(), p.omega_a.cast<double>().inverse().eval()};
+}
+
+double distance(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C, const Eigen::MatrixXd& S) {
+  const Eigen::MatrixXd D = S - C;
+  return (D.transpose() * G * D).trace();
+}
+
+// sym(Aᵀ G (S − C)) with A = (Kᵀ S)⁻ᵀ: zero iff G (S − C) is normal to the group at S (the tangent space is
+// {A W : W symmetric}).
+Eigen::MatrixXd tangent_gradient(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C, const Forms& f,
+                                 const Eigen::MatrixXd& S) {
+  const Eigen::MatrixXd A = (f.K.transpose() * S).inverse().transpose();
+  const Eigen::MatrixXd X = A.transpose() * G * (S - C);
+  return 0.5 * (X + X.transpose());
+}
+
+TEST(MatchingProjection, APointOnTheGroupIsItsOwnProjection) {
+  for (bool canonical : {true, false}) {
+    const auto inst = planted_matching_instance(4, 0.0, 30, canonical, 11);
+    const Forms f = forms(inst.problem);
+    const Eigen::MatrixXd M = inst.planted.cast<double>();
+    const auto p = nearest_real_symplectic(inst.problem.gram, M, f.K, f.T, M, 100);
+    ASSERT_TRUE(p.has_value());
+    EXPECT_LT((p->S - M).norm(), 1e-12);
+    EXPECT_LT(p->distance, 1e-20);
+    EXPECT_LT(p->residual, 1e-9);
+  }
+}
+
+// C = S₀ + N with N in the normal space at S₀ (G-orthogonal to {A W}): N = G⁻¹ Kᵀ S₀ Z, Z antisymmetric. For
+// small N the nearest point is S₀ again, from the integer start and from C itself.
+TEST(MatchingProjection, NormalDisplacementsAreRemovedExactly) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal;
+  for (int genus : {1, 3, 6}) {
+    for (bool canonical : {true, false}) {
+      const auto inst = planted_matching_instance(genus, 0.0, 20, canonical, 100 + genus);
+      const Forms f = forms(inst.problem);
+      const Eigen::MatrixXd& G = inst.problem.gram;
+      const Eigen::MatrixXd S0 = inst.planted.cast<double>();
+      const int n = 2 * genus;
+      Eigen::MatrixXd Z(n, n);
+      for (int i = 0; i < n * n; ++i) Z(i) = normal(rng);
+      Z = (Z - Z.transpose()).eval();
+      Eigen::MatrixXd N = G.llt().solve(f.K.transpose() * S0 * Z);
+      N *= 0.05 / std::sqrt((N.transpose() * G * N).trace());  // G-length 0.05
+      const Eigen::MatrixXd C = S0 + N;
+      for (const Eigen::MatrixXd& start : {S0, C}) {
+        const auto p = nearest_real_symplectic(G, C, f.K, f.T, start, 100);
+        ASSERT_TRUE(p.has_value());
+        EXPECT_LT((p->S - S0).norm(), 1e-6) << "genus " << genus;
+        EXPECT_NEAR(p->distance, 0.05 * 0.05, 1e-8);
+      }
+    }
+  }
+}
+
+// On noisy planted instances the answer is feasible, first-order optimal, not farther from C than the start,
+// and nearer to the planted matrix than C is (the normal part of the noise is gone).
+TEST(MatchingProjection, ReachesAFeasibleStationaryPointNearerThePlantedMatrix) {
+  for (int genus : {2, 4, 8, 12}) {
+    for (int k = 0; k < 3; ++k) {
+      const auto inst = planted_matching_instance(genus, 0.4, 50, k % 2 == 0, 1000 * genus + k);
+      const Forms f = forms(inst.problem);
+      const Eigen::MatrixXd& G = inst.problem.gram;
+      const Eigen::MatrixXd& C = inst.problem.target;
+      const Eigen::MatrixXd start = inst.planted.cast<double>();  // a feasible start
+      const auto p = nearest_real_symplectic(G, C, f.K, f.T, start, 100, 400);
+      ASSERT_TRUE(p.has_value());
+      SCOPED_TRACE("genus " + std::to_string(genus) + " instance " + std::to_string(k));
+      EXPECT_LT(p->residual, 1e-6);
+      EXPECT_LE(p->distance, distance(G, C, start) + 1e-9);
+      EXPECT_LT(tangent_gradient(G, C, f, p->S).norm(), 1e-4 * (1 + p->distance));
+      const Eigen::MatrixXd planted = inst.planted.cast<double>();
+      EXPECT_LT(distance(G, p->S, planted), distance(G, C, planted));
+    }
+  }
+}
+
+TEST(MatchingProjection, SingularStartIsRefused) {
+  const auto inst = planted_matching_instance(3, 0.2, 10, true, 4);
+  const Forms f = forms(inst.problem);
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(6, 6);
+  EXPECT_FALSE(nearest_real_symplectic(inst.problem.gram, inst.problem.target, f.K, f.T, zero, 100).has_value());
+  Eigen::MatrixXd nan = inst.planted.cast<double>();
+  nan(2, 3) = std::nan("");
+  EXPECT_FALSE(nearest_real_symplectic(inst.problem.gram, inst.problem.target, f.K, f.T, nan, 100).has_value());
+}
+
+// The benchmark's g = 8, σ = 0.4, fourth instance: before the projected target was searched, a 1 s solve
+// returned 20x the planted objective (882.8 vs 42.8; 614.7 after 4 s); the projected search finds the planted
+// matrix within 0.3 s.
+TEST(MatchingProjection, LargeGenusSolveReachesThePlantedObjective) {
+  const unsigned long long seed = 7919ull * 8 + 104729ull * 3 + 2400;
+  std::mt19937_64 rng(seed);
+  const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
+  const auto inst = planted_matching_instance(8, 0.4, condition, false, seed);
+  MatchingOptions options;
+  options.time_limit = 2;
+  options.runner_up = false;
+  const MatchingResult r = solve_symplectic_matching(inst.problem, options);
+  ASSERT_TRUE(is_symplectic(r.cohomology_map, inst.problem.omega_a, inst.problem.omega_b));
+  EXPECT_LE(r.objective, matching_objective(inst.problem, inst.planted) + 1e-9);
+  EXPECT_LE(r.lower_bound, r.objective + 1e-9);
+}
+
+}  // namespace
+}  // namespace homap
