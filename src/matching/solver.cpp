@@ -353,6 +353,12 @@ class Solver {
     Solver projected(G_, projection->S, K_, T_, options);
     projected.projected_ = true;
     projected.effort_limit_ = kProjectedEffort;
+    if (opt_.progress)  // the caller's view: best objective on C so far, this solver's clock, bound, nodes
+      projected.opt_.progress = [this, &projected, best = best_objective()](double, double, double,
+                                                                              long long nodes) mutable {
+        if (projected.has_best()) best = std::min(best, objective(projected.best_matrix()));
+        opt_.progress(elapsed(), best, lower_, nodes_ + nodes);
+      };
     projected.inc_->log = true;
     try {
       projected.run();

@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "homap/matching.h"
 #include "matching/projection.h"
@@ -126,6 +127,38 @@ TEST(MatchingProjection, LargeGenusSolveReachesThePlantedObjective) {
   ASSERT_TRUE(is_symplectic(r.cohomology_map, inst.problem.omega_a, inst.problem.omega_b));
   EXPECT_LE(r.objective, matching_objective(inst.problem, inst.planted) + 1e-9);
   EXPECT_LE(r.lower_bound, r.objective + 1e-9);
+}
+
+// Progress reports during the projected search speak of C (objectives of matrices on C, the solve's clock,
+// the certified bound), so they line up with the rest of the solve.
+TEST(MatchingProjection, ProgressReportsStayOnTheCallersScale) {
+  const unsigned long long seed = 7919ull * 8 + 104729ull * 3 + 2400;
+  std::mt19937_64 rng(seed);
+  const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
+  const auto inst = planted_matching_instance(8, 0.4, condition, false, seed);
+  struct Report {
+    double t, best, lower;
+    long long nodes;
+  };
+  std::vector<Report> reports;
+  MatchingOptions options;
+  options.time_limit = 1.5;
+  options.runner_up = false;
+  options.progress = [&](double t, double best, double lower, long long nodes) {
+    reports.push_back({t, best, lower, nodes});
+  };
+  const MatchingResult r = solve_symplectic_matching(inst.problem, options);
+  ASSERT_GE(reports.size(), 2u);
+  for (size_t i = 0; i < reports.size(); ++i) {
+    EXPECT_LE(reports[i].lower, reports[i].best + 1e-9);
+    EXPECT_GE(reports[i].best, r.objective - 1e-9);
+    EXPECT_LE(reports[i].lower, r.objective + 1e-9);
+    EXPECT_LE(reports[i].t, r.seconds + 1e-3);
+    if (i == 0) continue;
+    EXPECT_GE(reports[i].t, reports[i - 1].t);
+    EXPECT_GE(reports[i].nodes, reports[i - 1].nodes);
+    EXPECT_LE(reports[i].best, reports[i - 1].best + 1e-9);
+  }
 }
 
 }  // namespace
