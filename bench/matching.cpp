@@ -78,14 +78,7 @@ int main(int argc, char** argv) {
       std::vector<double> t_proof, t_total, nodes, gaps, ratios;
       int proven = 0, le_planted = 0, ru = 0;
       for (int k = 0; k < instances; ++k) {
-        const unsigned long long seed = 7919ull * g + 104729ull * k + static_cast<unsigned long long>(1000 * (sigma + 2));
-        std::mt19937_64 rng(seed);
-        const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
-        auto inst = homap::planted_matching_instance(g, sigma < 0 ? 0.1 : sigma, condition, k % 2 == 0, seed);
-        if (sigma < 0) {
-          const int n = 2 * g, zeros = std::max(1, n / 4);
-          for (int z = 0; z < zeros; ++z) inst.problem.target.col((z * 7 + k) % n).setZero();
-        }
+        const homap::PlantedMatching inst = homap::benchmark_matching_instance(g, sigma, k);
         homap::MatchingOptions options;
         options.time_limit = time_limit;
         options.runner_up = runner_up;

@@ -89,4 +89,9 @@ struct PlantedMatching {
 PlantedMatching planted_matching_instance(int genus, double sigma, double condition, bool canonical,
                                           unsigned long long seed);
 
+/// Instance `index` of the benchmark cell (genus, sigma) in BENCHMARKS.md (bench_matching): seed 7919·g +
+/// 104729·index + 1000·(σ + 2), condition number 10^(1 + u) with u uniform from that seed, canonical forms for
+/// even indices. sigma < 0 is the "degen" column: σ = 0.1 and max(1, g/2) columns of C zeroed.
+PlantedMatching benchmark_matching_instance(int genus, double sigma, int index);
+
 }  // namespace homap

@@ -1,6 +1,8 @@
 // Synthetic planted instances (tests, benchmarks, Python users who want to try the solver).
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "homap/error.h"
@@ -101,6 +103,20 @@ PlantedMatching planted_matching_instance(int genus, double sigma, double condit
   out.problem.omega_b = omega_b.cast<int>();
   out.planted = M.cast<int>();
   return out;
+}
+
+PlantedMatching benchmark_matching_instance(int genus, double sigma, int index) {
+  if (index < 0) throw InputError("benchmark_matching_instance: index must be >= 0");
+  const unsigned long long seed = 7919ull * genus + 104729ull * static_cast<unsigned long long>(index) +
+                                  static_cast<unsigned long long>(1000 * (sigma + 2));
+  std::mt19937_64 rng(seed);
+  const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
+  PlantedMatching inst = planted_matching_instance(genus, sigma < 0 ? 0.1 : sigma, condition, index % 2 == 0, seed);
+  if (sigma < 0) {
+    const int n = 2 * genus, zeros = std::max(1, n / 4);
+    for (int z = 0; z < zeros; ++z) inst.problem.target.col((z * 7 + index) % n).setZero();
+  }
+  return inst;
 }
 
 }  // namespace homap

@@ -53,8 +53,10 @@ constexpr double kSplitClear = 4.0;   // ... chosen without counting one column'
 constexpr size_t kSubtreeWindow = 16;  // root subtree k starts from the incumbents committed before k − this
 constexpr long long kHeuristicsLag = 2000;     // effort committed before a heuristics pause's incumbents enter,
 constexpr long long kHeuristicsLagFactor = 3;  // ... and at least this times the pause's own effort
+constexpr long long kDiveEffortPerColumn = 16;  // effort of the first dive on C, per column
 constexpr double kProjectionMerit = 100;     // weight (units of s) of ‖Sᵀ K S − T‖ in the projection's merit
-constexpr double kProjectedShare = 0.5;      // of the remaining time for the projected target's search
+constexpr double kProjectedShare = 0.5;      // of the remaining time for the projected target's search,
+constexpr double kProjectedShareAfterCut = 0.75;  // ... or this after a cut dive (its dive is the only one)
 constexpr long long kProjectedEffort = 50000;  // ... and at most this effort (reproducible when it binds)
 
 struct Candidates {
@@ -168,14 +170,24 @@ class Solver {
     SolverOutput out;
     // Always-available feasible start from symplectic bases of both forms (exact, before any search).
     std::optional<MatrixXl> fallback = symplectic_fallback();
-    // Heuristic start: a lookahead dive with no threshold, then transvection local search.
+    // Heuristic start: a lookahead dive with no threshold, then transvection local search. On C the dive gets
+    // kDiveEffortPerColumn · n of effort: where it needs more (g = 16, σ ≥ 0.3: 1,000–2,600 units, 0.7–0.9 s)
+    // the dive on the projected target is both faster and better (g = 16, σ = 0.3: the planted matrix in
+    // 0.1–0.2 s), and a hard instance gets there from the fallback.
     dive_ = true;
+    if (!projected_) dive_effort_limit_ = kDiveEffortPerColumn * n_;
     try {
       search(root);
     } catch (const NumericalError&) {  // the dive left the exact entry range: start from the fallback
       root = fresh_root();
     }
     dive_ = false;
+    dive_effort_limit_ = LLONG_MAX;
+    if (dive_cut_ && elapsed() <= opt_.time_limit) {  // out of effort, not of time: a hard instance
+      timed_out_ = false;
+      *stop_ = false;
+      if (has_best() || fallback) search_projected_target(has_best() ? best_matrix() : *fallback);
+    }
     if (fallback && (!has_best() || timed_out_)) {  // the dive ran out of time: polish the fallback briefly
       local_search(*fallback, 100000, std::max(opt_.time_limit, elapsed()) + kGrace);
       if (satisfies(*fallback)) insert(*fallback, objective(*fallback));
@@ -199,7 +211,7 @@ class Solver {
     lower_ = std::min(base, best_objective());
     const bool hard = !timed_out_ && best_objective() - base > kPairSlack * s_;
     if (hard) {
-      if (!projected_) search_projected_target();
+      if (!projected_ && !dive_cut_) search_projected_target(best_matrix());
       pause_nodes_ = effort() + kPauseNodes;
       pause_at_ = elapsed() + 0.25 * std::max(0.0, opt_.time_limit - elapsed());
     }
@@ -297,6 +309,8 @@ class Solver {
   bool projected_ = false;  // searching the projected target (search_projected_target): no nested one
   long long effort_limit_ = LLONG_MAX;  // stop (like a time-out) once the committed effort reaches it
   bool effort_stopped_ = false;         // ... and drop whatever finished after that commit
+  long long dive_effort_limit_ = LLONG_MAX;  // the first dive stops here (run())
+  bool dive_cut_ = false;                    // ... and did
   bool in_subtrees_ = false;  // searching the root's subtrees: heuristics pauses come between commits
   int threads_ = 1;
   std::atomic<long long>* effort_out_ = nullptr;  // a heuristics pause's copy publishes its effort here
@@ -330,6 +344,7 @@ class Solver {
     if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
     if (!ignore_limit_ && stop_->load(std::memory_order_relaxed)) timed_out_ = true;
     if (!worker_ && effort() >= effort_limit_) timed_out_ = effort_stopped_ = true;  // at a commit: reproducible
+    if (dive_ && !ignore_limit_ && effort() >= dive_effort_limit_) timed_out_ = dive_cut_ = true;
     if (timed_out_) *stop_ = true;  // the other threads stop at their next tick
     ++ticks_;
     if (effort_out_) effort_out_->store(effort(), std::memory_order_relaxed);
@@ -338,18 +353,25 @@ class Solver {
     return timed_out_;
   }
 
-  /// On a hard instance, first searches the target moved onto the real symplectic group (nearest to C from
-  /// the incumbent, projection.h) with a share of the time and effort, and takes every matrix that search
+  /// On a hard instance (root gap > s, or the first dive out of effort), first searches the target moved onto
+  /// the real symplectic group (nearest to C from `start`, projection.h) with a share of the time and effort, and takes every matrix that search
   /// accepted as an incumbent (objective on C). The projected target drops the normal part of the noise,
   /// so its optimum is found with far less search and is, up to second order, near-optimal for C too.
-  void search_projected_target() {
-    const auto projection = nearest_real_symplectic(G_, C_, K_.cast<double>(), T_.cast<double>(),
-                                                    best_matrix().cast<double>(), kProjectionMerit * s_);
+  void search_projected_target(const MatrixXl& start) {
+    // From C itself (near the group, but Kᵀ C is singular for zeroed columns) and from the integer start
+    // (feasible, but a far one can stall the descent): the better end counts.
+    const Eigen::MatrixXd K = K_.cast<double>(), T = T_.cast<double>();
+    const double mu = kProjectionMerit * s_;
+    auto merit = [mu](const RealProjection& p) { return p.distance + mu * p.residual; };
+    std::optional<RealProjection> projection = nearest_real_symplectic(G_, C_, K, T, C_, mu);
+    if (auto other = nearest_real_symplectic(G_, C_, K, T, start.cast<double>(), mu);
+        other && (!projection || merit(*other) < merit(*projection)))
+      projection = std::move(other);
     if (!projection || !projection->S.allFinite()) return;
     MatchingOptions options = opt_;
     options.runner_up = false;
     options.progress = nullptr;
-    options.time_limit = kProjectedShare * std::max(0.0, opt_.time_limit - elapsed());
+    options.time_limit = (dive_cut_ ? kProjectedShareAfterCut : kProjectedShare) * std::max(0.0, opt_.time_limit - elapsed());
     Solver projected(G_, projection->S, K_, T_, options);
     projected.projected_ = true;
     projected.effort_limit_ = kProjectedEffort;
@@ -366,6 +388,7 @@ class Solver {
     }
     for (const Solution& found : projected.inc_->accepted)
       if (satisfies(found.M)) insert(found.M, objective(found.M));
+    if (!has_best()) return;
     MatrixXl polished = best_matrix();
     if (local_search(polished, 200, opt_.time_limit + kGrace) && satisfies(polished))
       insert(polished, objective(polished));
@@ -554,38 +577,50 @@ class Solver {
     }
   }
 
-  /// Calls visit(A, Bc, a, r) for every symplectic transvection M ← M(I + k v vᵀ T) (columns change by
+  struct Transvection {
+    int side, i, j, sign;  // side 0: M(I + k v vᵀ T), 1: (I + k v vᵀ K)M; v = d_i (+ sign·d_j if j ≠ i)
+  };
+
+  /// Calls visit(A, Bc, t) for every symplectic transvection M ← M(I + k v vᵀ T) (columns change by
   /// k r_j a with a = M v, r = Tᵀ v) and M ← (I + k u uᵀ K) M (a = u, r_j = uᵀ K m_j), with v, u ∈ {d_i,
   /// d_i ± d_j} over the unit vectors and a symplectic basis of the side's form (for forms far from J the
   /// unit vectors alone miss the moves that matter): the objective changes by A k² + 2 Bc k. visit returns
-  /// false to stop.
+  /// false to stop. a and r are linear in v, so A and Bc of every pair come from m x m Gram matrices of the
+  /// directions' a_i, r_i (O(1) per move; transvection_vectors() gives the exact a, r of a chosen one).
   template <class Visit>
   void for_each_transvection(const MatrixXl& M, Visit&& visit) const {
     const Eigen::MatrixXd D = G_ * (M.cast<double>() - C_);  // column j: G (m_j − c_j)
-    const MatrixXl KM = multiply(K_, M);
-    const MatrixXl KMt = KM.transpose(), Tt = T_.transpose();
-    VectorXl a(n_), r(n_), v(n_);
+    const MatrixXl KMt = multiply(K_, M).transpose();
     for (int side = 0; side < 2; ++side) {
       const std::vector<VectorXl>& dirs = side == 0 ? right_dirs_ : left_dirs_;
       const int m = static_cast<int>(dirs.size());
+      MatrixXl V(n_, m);
+      for (int i = 0; i < m; ++i) V.col(i) = dirs[i];
+      const Eigen::MatrixXd A = (side == 0 ? multiply(M, V) : V).cast<double>();
+      const Eigen::MatrixXd R = (side == 0 ? multiply(T_.transpose(), V) : multiply(KMt, V)).cast<double>();
+      const Eigen::MatrixXd PA = A.transpose() * G_ * A, PR = R.transpose() * R, Q = A.transpose() * D * R;
       for (int i = 0; i < m; ++i)
         for (int j = i; j < m; ++j)
           for (int sign = (i == j ? 1 : -1); sign <= 1; sign += 2) {
-            v = dirs[i];
-            if (j != i) v += sign * dirs[j];
-            if (v.isZero()) continue;
-            if (side == 0) {
-              a = multiply(M, MatrixXl(v));
-              r = multiply(Tt, MatrixXl(v));
-            } else {
-              a = v;
-              r = multiply(KMt, MatrixXl(v));
+            double aGa = PA(i, i), rr = PR(i, i), Bc = Q(i, i);
+            if (j != i) {
+              if (dirs[i] == -sign * dirs[j]) continue;  // v = 0
+              aGa += 2 * sign * PA(i, j) + PA(j, j);
+              rr += 2 * sign * PR(i, j) + PR(j, j);
+              Bc += sign * (Q(i, j) + Q(j, i)) + Q(j, j);
             }
-            if (a.isZero() || r.isZero()) continue;
-            const Eigen::VectorXd ad = a.cast<double>(), rd = r.cast<double>();
-            if (!visit(ad.dot(G_ * ad) * rd.squaredNorm(), ad.dot(D * rd), a, r)) return;
+            if (!visit(aGa * rr, Bc, Transvection{side, i, j, sign})) return;
           }
     }
+  }
+
+  /// The exact a, r of a transvection of M (see for_each_transvection).
+  std::pair<VectorXl, VectorXl> transvection_vectors(const MatrixXl& M, const Transvection& t) const {
+    const std::vector<VectorXl>& dirs = t.side == 0 ? right_dirs_ : left_dirs_;
+    VectorXl v = dirs[t.i];
+    if (t.j != t.i) v += t.sign * dirs[t.j];
+    if (t.side == 0) return {multiply(M, MatrixXl(v)), multiply(MatrixXl(T_.transpose()), MatrixXl(v))};
+    return {v, multiply(MatrixXl(multiply(K_, M).transpose()), MatrixXl(v))};
   }
 
   /// Unit vectors, then the rows of a symplectic basis of `form` that are not unit vectors.
@@ -631,18 +666,17 @@ class Solver {
     bool any = false;
     if (std::isinf(deadline)) deadline = opt_.time_limit + kGrace;
     for (int round = 0; round < max_rounds && elapsed() <= deadline; ++round) {
-      bool improved = false;
-      VectorXl a_best, r_best;
+      std::optional<Transvection> move;
       i64 k_best = 0;
-      for_each_transvection(M, [&](double A, double Bc, const VectorXl& a, const VectorXl& r) {
+      for_each_transvection(M, [&](double A, double Bc, const Transvection& t) {
         const double kd = std::round(-Bc / A);
         if (kd == 0 || std::abs(kd) > 1e6 || A * kd * kd + 2 * Bc * kd >= -1e-9 * (s_ + std::abs(Bc))) return true;
-        a_best = a, r_best = r, k_best = static_cast<i64>(kd);
-        improved = true;
+        move = t, k_best = static_cast<i64>(kd);
         return false;
       });
-      if (!improved) break;
-      apply_transvection(M, a_best, r_best, k_best);
+      if (!move) break;
+      const auto [a, r] = transvection_vectors(M, *move);
+      apply_transvection(M, a, r, k_best);
       any = true;
     }
     return any;
@@ -651,19 +685,20 @@ class Solver {
   /// The cheapest transvection neighbour of M (k ≠ 0): a good runner-up candidate.
   std::optional<MatrixXl> best_neighbor(const MatrixXl& M) const {
     double best = kInf;
-    VectorXl a_best, r_best;
+    std::optional<Transvection> move;
     i64 k_best = 0;
-    for_each_transvection(M, [&](double A, double Bc, const VectorXl& a, const VectorXl& r) {
+    for_each_transvection(M, [&](double A, double Bc, const Transvection& t) {
       double kd = std::round(-Bc / A);
       if (kd == 0) kd = Bc > 0 ? -1 : 1;
       if (std::abs(kd) > 1e6) return true;
       const double delta = A * kd * kd + 2 * Bc * kd;
-      if (delta < best) best = delta, a_best = a, r_best = r, k_best = static_cast<i64>(kd);
+      if (delta < best) best = delta, move = t, k_best = static_cast<i64>(kd);
       return true;
     });
-    if (k_best == 0) return std::nullopt;
+    if (!move) return std::nullopt;
+    const auto [a, r] = transvection_vectors(M, *move);
     MatrixXl N = M;
-    apply_transvection(N, a_best, r_best, k_best);
+    apply_transvection(N, a, r, k_best);
     return N;
   }
 

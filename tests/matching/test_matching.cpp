@@ -387,12 +387,25 @@ TEST(Matching, ShortTimeLimitsOnHardInstancesReturnVerifiedMatrices) {
 // search step that would leave the exact 2^31 entry range must end that step, not the solve (this instance,
 // the benchmark's "g = 16, degen" cell, once threw from the neighbourhood search).
 TEST(Matching, LargeEntriesEndAStepNotTheSolve) {
-  const unsigned long long seed = 7919ull * 16 + 104729ull + 1000;
-  std::mt19937_64 rng(seed);
-  const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
-  auto inst = planted_matching_instance(16, 0.1, condition, false, seed);
-  for (int z = 0; z < 8; ++z) inst.problem.target.col((z * 7 + 1) % 32).setZero();
+  const auto inst = benchmark_matching_instance(16, -1, 1);
   expect_prompt_valid_answer(inst.problem, 1.0, true);
+}
+
+// The benchmark's instances: reproducible, planted matrix symplectic, "degen" (σ < 0) zeroes max(1, g/2)
+// columns of a σ = 0.1 target; negative indices are refused.
+TEST(Matching, BenchmarkInstancesAreReproducible) {
+  for (int genus : {1, 4, 12}) {
+    const auto a = benchmark_matching_instance(genus, 0.4, 2), b = benchmark_matching_instance(genus, 0.4, 2);
+    EXPECT_EQ(a.problem.target, b.problem.target);
+    EXPECT_EQ(a.problem.gram, b.problem.gram);
+    EXPECT_TRUE(is_symplectic(a.planted, a.problem.omega_a, a.problem.omega_b));
+    EXPECT_EQ(a.problem.omega_a, canonical_symplectic_form(genus));  // even index: canonical forms
+    const auto degen = benchmark_matching_instance(genus, -1, 1);
+    int zero = 0;
+    for (int j = 0; j < 2 * genus; ++j) zero += degen.problem.target.col(j).isZero();
+    EXPECT_EQ(zero, std::max(1, genus / 2));
+  }
+  EXPECT_THROW(benchmark_matching_instance(2, 0.1, -1), InputError);
 }
 
 TEST(Matching, ProgressCallbackAndDeterminism) {
@@ -418,10 +431,7 @@ TEST(Matching, ProgressCallbackAndDeterminism) {
 // A hard instance (root gap > s, proof after thousands of nodes) runs the beam and neighbourhood heuristics from
 // inside the search; they are triggered by node counts, so two runs take the same path.
 TEST(Matching, HeuristicsKeepHardProofsReproducible) {
-  const unsigned long long seed = 7919ull * 3 + 2600;  // the benchmark's g = 3, σ = 0.6, first instance
-  std::mt19937_64 rng(seed);
-  const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
-  const auto inst = planted_matching_instance(3, 0.6, condition, true, seed);
+  const auto inst = benchmark_matching_instance(3, 0.6, 0);  // the benchmark's g = 3, σ = 0.6, first instance
   MatchingOptions options;
   options.time_limit = 30;
   options.runner_up = false;
@@ -441,10 +451,7 @@ TEST(Matching, HeuristicsKeepHardProofsReproducible) {
 // on a hard instance (incumbent improvements during the search, heuristics pauses between commits) and on a
 // non-canonical one.
 TEST(Matching, ThreadCountDoesNotChangeTheSearch) {
-  const unsigned long long seed = 7919ull * 3 + 2600;  // the benchmark's g = 3, σ = 0.6, first instance
-  std::mt19937_64 rng(seed);
-  const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
-  const PlantedMatching instances[] = {planted_matching_instance(3, 0.6, condition, true, seed),
+  const PlantedMatching instances[] = {benchmark_matching_instance(3, 0.6, 0),  // the benchmark's g = 3, σ = 0.6
                                        planted_matching_instance(4, 0.3, 30, false, 5)};
   for (const auto& inst : instances) {
     std::vector<MatchingResult> results;

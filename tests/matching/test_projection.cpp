@@ -112,16 +112,11 @@ TEST(MatchingProjection, SingularStartIsRefused) {
   EXPECT_FALSE(nearest_real_symplectic(inst.problem.gram, inst.problem.target, f.K, f.T, nan, 100).has_value());
 }
 
-// The benchmark's g = 8, σ = 0.4, fourth instance: before the projected target was searched, a 1 s solve
-// returned 20x the planted objective (882.8 vs 42.8; 614.7 after 4 s); the projected search finds the planted
-// matrix within 0.3 s.
-TEST(MatchingProjection, LargeGenusSolveReachesThePlantedObjective) {
-  const unsigned long long seed = 7919ull * 8 + 104729ull * 3 + 2400;
-  std::mt19937_64 rng(seed);
-  const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
-  const auto inst = planted_matching_instance(8, 0.4, condition, false, seed);
+// Planted-or-better within `time_limit` on a benchmark instance (verified answer, bound below it).
+void expect_planted_or_better(int genus, double sigma, int index, double time_limit) {
+  const auto inst = benchmark_matching_instance(genus, sigma, index);
   MatchingOptions options;
-  options.time_limit = 2;
+  options.time_limit = time_limit;
   options.runner_up = false;
   const MatchingResult r = solve_symplectic_matching(inst.problem, options);
   ASSERT_TRUE(is_symplectic(r.cohomology_map, inst.problem.omega_a, inst.problem.omega_b));
@@ -129,13 +124,20 @@ TEST(MatchingProjection, LargeGenusSolveReachesThePlantedObjective) {
   EXPECT_LE(r.lower_bound, r.objective + 1e-9);
 }
 
+// The benchmark's g = 8, σ = 0.4, fourth instance: before the projected target was searched, a 1 s solve
+// returned 20x the planted objective (882.8 vs 42.8; 614.7 after 4 s); the projected search finds the planted
+// matrix within 0.3 s.
+TEST(MatchingProjection, LargeGenusSolveReachesThePlantedObjective) { expect_planted_or_better(8, 0.4, 3, 2); }
+
+// The benchmark's g = 16, σ = 0.3, fourth instance: the first dive on C needs 2,600 units of effort (0.9 s) and
+// ended in a 1 s solve at 81x the planted objective; cut at 16 per column, the dive on the projected target
+// finds the planted matrix in ~0.2 s.
+TEST(MatchingProjection, CutDiveHandsOverToTheProjectedTarget) { expect_planted_or_better(16, 0.3, 3, 3); }
+
 // Progress reports during the projected search speak of C (objectives of matrices on C, the solve's clock,
 // the certified bound), so they line up with the rest of the solve.
 TEST(MatchingProjection, ProgressReportsStayOnTheCallersScale) {
-  const unsigned long long seed = 7919ull * 8 + 104729ull * 3 + 2400;
-  std::mt19937_64 rng(seed);
-  const double condition = std::pow(10.0, 1.0 + std::uniform_real_distribution<double>(0, 1)(rng));
-  const auto inst = planted_matching_instance(8, 0.4, condition, false, seed);
+  const auto inst = benchmark_matching_instance(8, 0.4, 3);
   struct Report {
     double t, best, lower;
     long long nodes;
