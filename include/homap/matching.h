@@ -50,8 +50,9 @@ struct MatchingResult {
   std::optional<MatrixXi> runner_up;      ///< best feasible M̄ ≠ optimum, if found within the gap
   double runner_up_objective = 0;         ///< its objective, or the certified bound best + gap·s if none
   bool runner_up_proven = false;          ///< runner-up (or "none within the gap") proven, not just found
-  /// Objective of the heuristic start (dive + local search; if the dive ran out of time, also the symplectic
-  /// basis fallback polished by local search).
+  /// Objective of the heuristic start: the dive + local search; if the dive ran out of time, also the
+  /// symplectic-basis fallback polished by local search; if it ran out of effort (large genus, high noise),
+  /// also the matrices found on the projected target (docs/solver.md).
   double first_incumbent_objective = 0;
   double unit = 1;                        ///< s = det(G)^{1/n}, the natural cost unit
   double proof_seconds = 0;               ///< when optimality was proven (status optimal), else = seconds

@@ -1,0 +1,111 @@
+// How much the projection of the target onto the real symplectic group helps the matching solver
+// (BENCHMARKS.md, docs/solver.md "Projected target"), on the benchmark's planted instances:
+//   bench_projection [--genera 12,16] [--sigmas 0.3,0.4] [--instances N] [--search-seconds S]
+// Per instance: squared G-distances of the planted matrix M* from C and from the projection S, of S from C; the
+// projection's residual, steps and time; and log₁₀ of the number of integer points nearer (in the G-metric) to
+// a column of the target than M*'s column, summed over the columns (a lower bound of the search effort; "≥"
+// where a column's count hit the cap). With --search-seconds, the exact solver also runs on target S alone.
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "homap/matching.h"
+#include "matching/lattice.h"
+#include "matching/projection.h"
+
+namespace {
+using homap::matching_detail::i64;
+
+template <class T>
+std::vector<T> parse_list(const char* text) {
+  std::vector<T> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(static_cast<T>(std::stod(item)));
+  return out;
+}
+
+double distance(const Eigen::MatrixXd& G, const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y) {
+  const Eigen::MatrixXd D = X - Y;
+  return (D.transpose() * G * D).trace();
+}
+
+// Σ_j log₁₀(1 + #{z ∈ Zⁿ : |z − t_j|_G < |m*_j − t_j|_G}); `capped` when some count reached `cap`.
+double summed_log_ranks(const Eigen::MatrixXd& G, const Eigen::MatrixXd& target, const Eigen::MatrixXd& planted,
+                        long long cap, bool& capped) {
+  const Eigen::MatrixXd R = Eigen::LLT<Eigen::MatrixXd>(G).matrixU();
+  double sum = 0;
+  for (Eigen::Index j = 0; j < target.cols(); ++j) {
+    const Eigen::VectorXd d = planted.col(j) - target.col(j);
+    long long count = 0;
+    const bool complete = homap::matching_detail::enumerate_ball(
+        R, target.col(j), d.dot(G * d) * (1 - 1e-12), cap, [&](const std::vector<i64>&, double) { ++count; });
+    capped = capped || !complete;
+    sum += std::log10(1.0 + static_cast<double>(count));
+  }
+  return sum;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> genera{4, 8, 12, 16};
+  std::vector<double> sigmas{0.3, 0.6};
+  int instances = 3;
+  double search_seconds = 0;
+  for (int a = 1; a < argc; ++a) {
+    const bool has_value = a + 1 < argc;
+    if (!std::strcmp(argv[a], "--genera") && has_value) genera = parse_list<int>(argv[++a]);
+    else if (!std::strcmp(argv[a], "--sigmas") && has_value) sigmas = parse_list<double>(argv[++a]);
+    else if (!std::strcmp(argv[a], "--instances") && has_value) instances = std::atoi(argv[++a]);
+    else if (!std::strcmp(argv[a], "--search-seconds") && has_value) search_seconds = std::atof(argv[++a]);
+    else {
+      std::fprintf(stderr, "usage: bench_projection [--genera 12,16] [--sigmas 0.3,0.4] [--instances N] "
+                           "[--search-seconds S]\n");
+      return 2;
+    }
+  }
+  std::printf("| g | sigma | k | d(M*, C) | d(M*, S) | ratio | d(S, C) | residual | steps | ms | log10 ranks C | "
+              "log10 ranks S |%s\n", search_seconds > 0 ? " search on S | obj/planted |" : "");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|%s\n", search_seconds > 0 ? "---|---|" : "");
+  for (int g : genera)
+    for (double sigma : sigmas)
+      for (int k = 0; k < instances; ++k) {
+        const homap::PlantedMatching inst = homap::benchmark_matching_instance(g, sigma, k);
+        const homap::MatchingProblem& p = inst.problem;
+        const Eigen::MatrixXd K = p.omega_b.cast<double>().inverse(), T = p.omega_a.cast<double>().inverse();
+        const Eigen::MatrixXd planted = inst.planted.cast<double>();
+        const auto start = std::chrono::steady_clock::now();
+        const auto proj = homap::matching_detail::nearest_real_symplectic(p.gram, p.target, K, T, p.target, 100);
+        const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (!proj) {
+          std::printf("| %d | %.2f | %d | projection failed |\n", g, sigma, k);
+          continue;
+        }
+        const double dc = distance(p.gram, planted, p.target), ds = distance(p.gram, planted, proj->S);
+        bool capped_c = false, capped_s = false;
+        const double rc = summed_log_ranks(p.gram, p.target, planted, 1000000, capped_c);
+        const double rs = summed_log_ranks(p.gram, proj->S, planted, 1000000, capped_s);
+        std::printf("| %d | %.2f | %d | %.1f | %.1f | %.2f | %.1f | %.1e | %d | %.1f | %s%.1f | %s%.1f |", g, sigma, k,
+                    dc, ds, ds / dc, proj->distance, proj->residual, proj->steps, ms, capped_c ? "≥" : "", rc,
+                    capped_s ? "≥" : "", rs);
+        if (search_seconds > 0) {
+          homap::MatchingProblem on_s = p;
+          on_s.target = proj->S;
+          homap::MatchingOptions options;
+          options.time_limit = search_seconds;
+          options.runner_up = false;
+          const homap::MatchingResult r = homap::solve_symplectic_matching(on_s, options);
+          std::printf(" %s | %.2f |", homap::to_string(r.status).c_str(),
+                      homap::matching_objective(p, r.cohomology_map) / homap::matching_objective(p, inst.planted));
+        }
+        std::printf("\n");
+        std::fflush(stdout);
+      }
+}
