@@ -354,9 +354,9 @@ class Solver {
   }
 
   /// On a hard instance (root gap > s, or the first dive out of effort), first searches the target moved onto
-  /// the real symplectic group (nearest to C from `start`, projection.h) with a share of the time and effort, and takes every matrix that search
-  /// accepted as an incumbent (objective on C). The projected target drops the normal part of the noise,
-  /// so its optimum is found with far less search and is, up to second order, near-optimal for C too.
+  /// the real symplectic group (projection.h) with a share of the time and effort, and takes every matrix that
+  /// search accepted as an incumbent (objective on C). The projected target drops the normal part of the
+  /// noise, so its optimum is found with far less search and is, up to second order, near-optimal for C too.
   void search_projected_target(const MatrixXl& start) {
     // From C itself (near the group, but Kᵀ C is singular for zeroed columns) and from the integer start
     // (feasible, but a far one can stall the descent): the better end counts.
@@ -371,7 +371,8 @@ class Solver {
     MatchingOptions options = opt_;
     options.runner_up = false;
     options.progress = nullptr;
-    options.time_limit = (dive_cut_ ? kProjectedShareAfterCut : kProjectedShare) * std::max(0.0, opt_.time_limit - elapsed());
+    const double share = dive_cut_ ? kProjectedShareAfterCut : kProjectedShare;
+    options.time_limit = share * std::max(0.0, opt_.time_limit - elapsed());
     Solver projected(G_, projection->S, K_, T_, options);
     projected.projected_ = true;
     projected.effort_limit_ = kProjectedEffort;
@@ -386,14 +387,14 @@ class Solver {
       projected.run();
     } catch (const NumericalError&) {  // it keeps the incumbents it verified so far
     }
+    nodes_ += projected.nodes_;
+    ticks_ += projected.ticks_;
     for (const Solution& found : projected.inc_->accepted)
       if (satisfies(found.M)) insert(found.M, objective(found.M));
     if (!has_best()) return;
     MatrixXl polished = best_matrix();
     if (local_search(polished, 200, opt_.time_limit + kGrace) && satisfies(polished))
       insert(polished, objective(polished));
-    nodes_ += projected.nodes_;
-    ticks_ += projected.ticks_;
   }
 
   /// On a hard instance that slack deepening has not closed after kPauseNodes of effort (or 25 % of the time
