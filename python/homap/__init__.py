@@ -22,6 +22,7 @@ from ._result import Result
 __all__ = [
     "Result", "read_mesh", "write_mesh", "generate", "homology_basis", "harmonic_basis", "homology_coordinates",
     "shortest_loop_in_class", "cotan_laplacian", "lumped_mass", "laplacian_eigenbasis", "infer", "solve",
+    "benchmark_instance",
 ]
 
 _FAMILIES = {"ring-chain": "ring-chain", "ring_chain": "ring-chain", "plate": "plate"}
@@ -417,6 +418,23 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
 
 
 # ---- Matching ---------------------------------------------------------------------------------------------------
+
+def benchmark_instance(genus, sigma, index):
+    """Instance ``index`` of the solver benchmark's cell (genus, sigma) in BENCHMARKS.md: a planted symplectic
+    matrix M̄* (product of random transvections), G with condition number 10–100 and det 1, C = M̄* + noise
+    Gaussian in the G-metric (e_jᵀ G e_j ~ σ² χ²_n), canonical forms for even indices, Uᵀ J U otherwise.
+    sigma < 0 is the "degen" column (σ = 0.1, max(1, g/2) columns of C zeroed).
+
+    Returns a dict with "G", "C" (float), "omega_a", "omega_b", "planted" (int64), ready for ``solve``.
+    """
+    genus = _v.integer(genus, "genus", 1, 33)
+    sigma = _v.real(sigma, "sigma")
+    index = _v.integer(index, "index", 0)
+    out = _homap.benchmark_matching_instance(genus, sigma, index)
+    for key in ("omega_a", "omega_b", "planted"):
+        out[key] = np.asarray(out[key], dtype=np.int64)
+    return out
+
 
 def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True, runner_up_gap=4.0, threads=0):
     """Exact symplectic matching (Sec. 5.6): the integer cohomology map M̄ minimizing

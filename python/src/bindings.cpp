@@ -338,6 +338,19 @@ PYBIND11_MODULE(_homap, m) {
       },
       py::arg("gram"), py::arg("target"), py::arg("omega_a"), py::arg("omega_b"), py::arg("time_limit") = 60.0,
       py::arg("runner_up") = true, py::arg("runner_up_gap") = 4.0, py::arg("threads") = 0);
+  m.def(
+      "benchmark_matching_instance",
+      [](int genus, double sigma, int index) {
+        const PlantedMatching inst = benchmark_matching_instance(genus, sigma, index);
+        py::dict out;
+        out["G"] = inst.problem.gram;
+        out["C"] = inst.problem.target;
+        out["omega_a"] = inst.problem.omega_a;
+        out["omega_b"] = inst.problem.omega_b;
+        out["planted"] = inst.planted;
+        return out;
+      },
+      py::arg("genus"), py::arg("sigma"), py::arg("index"));
   m.def("matching_objective", [](Eigen::MatrixXd gram, Eigen::MatrixXd target, const MatrixXi& cohomology_map) {
     const MatchingProblem problem{std::move(gram), std::move(target), {}, {}};
     return matching_objective(problem, cohomology_map);

@@ -184,6 +184,26 @@ def test_solve_flags_uninformative_columns():
     assert homap.solve(np.eye(4), np.eye(4), J, J)["uninformative_columns"] == []
 
 
+def test_benchmark_instance_is_solved_to_its_planted_matrix():
+    # A low-noise benchmark cell: the optimum is the planted matrix; the same instance as bench_matching's.
+    inst = homap.benchmark_instance(3, 0.05, 1)
+    assert (inst["omega_a"] != homap.benchmark_instance(3, 0.05, 0)["omega_a"]).any()  # odd index: non-canonical
+    out = homap.solve(inst["G"], inst["C"], inst["omega_a"], inst["omega_b"], time_limit=30)
+    assert out["status"] == "optimal"
+    assert (out["cohomology_map"] == inst["planted"]).all()
+    degen = homap.benchmark_instance(4, -1, 2)
+    assert sum(not degen["C"][:, j].any() for j in range(8)) == 2
+
+
+@pytest.mark.parametrize("args, message", [
+    ((0, 0.1, 0), "genus: 0 is below"), ((2, 0.1, -1), "index: -1 is below"), ((2, float("nan"), 0), "sigma"),
+    ((2.5, 0.1, 0), "genus: expected an integer"),
+])
+def test_benchmark_instance_validation(args, message):
+    with pytest.raises(ValueError, match=message):
+        homap.benchmark_instance(*args)
+
+
 def test_solve_thread_count_changes_nothing_but_time():
     # A genus-3 target with noise: the root's subtrees are searched in parallel, reproducibly.
     rng = np.random.default_rng(7)
