@@ -7,12 +7,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <random>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "cell_args.h"
 #include "homap/matching.h"
 
 namespace {
@@ -52,17 +51,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[a], "--time-limit") && a + 1 < argc) time_limit = std::atof(argv[++a]);
     else if (!std::strcmp(argv[a], "--no-runner-up")) runner_up = false;
     else if (!std::strcmp(argv[a], "--threads") && a + 1 < argc) threads = std::stoi(argv[++a]);
-    else if (!std::strcmp(argv[a], "--genera") && a + 1 < argc) {
-      genera.clear();
-      std::stringstream list(argv[++a]);
-      for (std::string g; std::getline(list, g, ',');) genera.push_back(std::stoi(g));
-    } else if (!std::strcmp(argv[a], "--sigmas") && a + 1 < argc) {
-      sigmas.clear();
-      std::stringstream list(argv[++a]);
-      for (std::string v; std::getline(list, v, ',');) sigmas.push_back(v == "degen" ? -1.0 : std::stod(v));
-    } else {
-      return usage();
-    }
+    else if (!std::strcmp(argv[a], "--genera") && a + 1 < argc) genera = homap::bench::parse_genera(argv[++a]);
+    else if (!std::strcmp(argv[a], "--sigmas") && a + 1 < argc) sigmas = homap::bench::parse_sigmas(argv[++a]);
+    else return usage();
   } catch (const std::exception&) {  // a list entry that is not a number
     std::fprintf(stderr, "bench_matching: bad value for %s\n", argv[a - 1]);
     return usage();

@@ -11,30 +11,17 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <sstream>
-#include <string>
+#include <exception>
 #include <vector>
 
+#include "cell_args.h"
 #include "homap/matching.h"
 #include "matching/lattice.h"
 #include "matching/projection.h"
 
 namespace {
 using homap::matching_detail::i64;
-
-template <class T>
-std::vector<T> parse_list(const char* text) {
-  std::vector<T> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(static_cast<T>(std::stod(item)));
-  return out;
-}
-
-double distance(const Eigen::MatrixXd& G, const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y) {
-  const Eigen::MatrixXd D = X - Y;
-  return (D.transpose() * G * D).trace();
-}
+using homap::matching_detail::metric_distance;
 
 // Σ_j log₁₀(1 + #{z ∈ Zⁿ : |z − t_j|_G < |m*_j − t_j|_G}); `capped` when some count reached `cap`.
 double summed_log_ranks(const Eigen::MatrixXd& G, const Eigen::MatrixXd& target, const Eigen::MatrixXd& planted,
@@ -59,18 +46,23 @@ int main(int argc, char** argv) {
   std::vector<double> sigmas{0.3, 0.6};
   int instances = 3;
   double search_seconds = 0;
-  for (int a = 1; a < argc; ++a) {
-    const bool has_value = a + 1 < argc;
-    if (!std::strcmp(argv[a], "--genera") && has_value) genera = parse_list<int>(argv[++a]);
-    else if (!std::strcmp(argv[a], "--sigmas") && has_value) sigmas = parse_list<double>(argv[++a]);
-    else if (!std::strcmp(argv[a], "--instances") && has_value) instances = std::atoi(argv[++a]);
-    else if (!std::strcmp(argv[a], "--search-seconds") && has_value) search_seconds = std::atof(argv[++a]);
-    else {
-      std::fprintf(stderr, "usage: bench_projection [--genera 12,16] [--sigmas 0.3,0.4] [--instances N] "
-                           "[--search-seconds S]\n");
-      return 2;
+  auto usage = [] {
+    std::fprintf(stderr, "usage: bench_projection [--genera 12,16] [--sigmas 0.3,0.4] [--instances N] "
+                         "[--search-seconds S]\n");
+    return 2;
+  };
+  for (int a = 1; a < argc; ++a) try {
+      const bool has_value = a + 1 < argc;
+      if (!std::strcmp(argv[a], "--genera") && has_value) genera = homap::bench::parse_genera(argv[++a]);
+      else if (!std::strcmp(argv[a], "--sigmas") && has_value) sigmas = homap::bench::parse_sigmas(argv[++a]);
+      else if (!std::strcmp(argv[a], "--instances") && has_value) instances = std::stoi(argv[++a]);
+      else if (!std::strcmp(argv[a], "--search-seconds") && has_value) search_seconds = std::stod(argv[++a]);
+      else return usage();
+    } catch (const std::exception&) {  // an entry that is not a number
+      std::fprintf(stderr, "bench_projection: bad value for %s\n", argv[a - 1]);
+      return usage();
     }
-  }
+  if (instances < 1 || !(search_seconds >= 0) || genera.empty() || sigmas.empty()) return usage();
   std::printf("| g | sigma | k | d(M*, C) | d(M*, S) | ratio | d(S, C) | residual | steps | ms | log10 ranks C | "
               "log10 ranks S |%s\n", search_seconds > 0 ? " search on S | obj/planted |" : "");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|%s\n", search_seconds > 0 ? "---|---|" : "");
@@ -88,7 +80,8 @@ int main(int argc, char** argv) {
           std::printf("| %d | %.2f | %d | projection failed |\n", g, sigma, k);
           continue;
         }
-        const double dc = distance(p.gram, planted, p.target), ds = distance(p.gram, planted, proj->S);
+        const double dc = metric_distance(p.gram, planted, p.target),
+                     ds = metric_distance(p.gram, planted, proj->S);
         bool capped_c = false, capped_s = false;
         const double rc = summed_log_ranks(p.gram, p.target, planted, 1000000, capped_c);
         const double rs = summed_log_ranks(p.gram, proj->S, planted, 1000000, capped_s);

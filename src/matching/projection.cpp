@@ -8,21 +8,17 @@
 #include <cmath>
 
 namespace homap::matching_detail {
-namespace {
-
-double distance(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C, const Eigen::MatrixXd& S) {
-  const Eigen::MatrixXd D = S - C;
+double metric_distance(const Eigen::MatrixXd& G, const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y) {
+  const Eigen::MatrixXd D = X - Y;
   return (D.transpose() * G * D).trace();
 }
-
-}  // namespace
 
 std::optional<RealProjection> nearest_real_symplectic(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C,
                                                       const Eigen::MatrixXd& K, const Eigen::MatrixXd& T,
                                                       const Eigen::MatrixXd& start, double mu, int max_steps) {
   const Eigen::Index n = C.rows();
   auto residual = [&](const Eigen::MatrixXd& S) { return (S.transpose() * K * S - T).norm(); };
-  auto merit = [&](const Eigen::MatrixXd& S) { return distance(G, C, S) + mu * residual(S); };
+  auto merit = [&](const Eigen::MatrixXd& S) { return metric_distance(G, S, C) + mu * residual(S); };
   RealProjection out;
   out.S = start;
   double current = merit(out.S);
@@ -64,7 +60,7 @@ std::optional<RealProjection> nearest_real_symplectic(const Eigen::MatrixXd& G, 
       break;
     }
   }
-  out.distance = distance(G, C, out.S);
+  out.distance = metric_distance(G, out.S, C);
   out.residual = residual(out.S);
   return out;
 }

@@ -8,6 +8,9 @@
 
 namespace homap::matching_detail {
 
+/// Σ_j (x_j − y_j)ᵀ G (x_j − y_j): the matching objective's metric between real matrices.
+double metric_distance(const Eigen::MatrixXd& G, const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y);
+
 struct RealProjection {
   Eigen::MatrixXd S;      ///< the local minimizer reached
   double distance = 0;    ///< Σ_j (s_j − c_j)ᵀ G (s_j − c_j)

@@ -175,14 +175,12 @@ class Solver {
     // the dive on the projected target is both faster and better (g = 16, σ = 0.3: the planted matrix in
     // 0.1–0.2 s), and a hard instance gets there from the fallback.
     dive_ = true;
-    if (!projected_) dive_effort_limit_ = kDiveEffortPerColumn * n_;
     try {
       search(root);
     } catch (const NumericalError&) {  // the dive left the exact entry range: start from the fallback
       root = fresh_root();
     }
     dive_ = false;
-    dive_effort_limit_ = LLONG_MAX;
     if (dive_cut_ && elapsed() <= opt_.time_limit) {  // out of effort, not of time: a hard instance
       timed_out_ = false;
       *stop_ = false;
@@ -309,8 +307,7 @@ class Solver {
   bool projected_ = false;  // searching the projected target (search_projected_target): no nested one
   long long effort_limit_ = LLONG_MAX;  // stop (like a time-out) once the committed effort reaches it
   bool effort_stopped_ = false;         // ... and drop whatever finished after that commit
-  long long dive_effort_limit_ = LLONG_MAX;  // the first dive stops here (run())
-  bool dive_cut_ = false;                    // ... and did
+  bool dive_cut_ = false;  // the first dive on C ran out of effort (run())
   bool in_subtrees_ = false;  // searching the root's subtrees: heuristics pauses come between commits
   int threads_ = 1;
   std::atomic<long long>* effort_out_ = nullptr;  // a heuristics pause's copy publishes its effort here
@@ -344,7 +341,8 @@ class Solver {
     if (optimum_proven_ && t > proven_at_ + opt_.runner_up_time_limit) timed_out_ = true;
     if (!ignore_limit_ && stop_->load(std::memory_order_relaxed)) timed_out_ = true;
     if (!worker_ && effort() >= effort_limit_) timed_out_ = effort_stopped_ = true;  // at a commit: reproducible
-    if (dive_ && !ignore_limit_ && effort() >= dive_effort_limit_) timed_out_ = dive_cut_ = true;
+    if (dive_ && !ignore_limit_ && !projected_ && effort() >= kDiveEffortPerColumn * n_)  // the first dive on C
+      timed_out_ = dive_cut_ = true;
     if (timed_out_) *stop_ = true;  // the other threads stop at their next tick
     ++ticks_;
     if (effort_out_) effort_out_->store(effort(), std::memory_order_relaxed);

@@ -15,6 +15,7 @@
 
 namespace homap {
 namespace {
+using matching_detail::metric_distance;
 using matching_detail::nearest_real_symplectic;
 
 // The solver's form of the constraint: Sᵀ K S = T with K = Ω_B⁻¹, T = Ω_A⁻¹ (both integer: Ω unimodular).
@@ -23,11 +24,6 @@ struct Forms {
 };
 Forms forms(const MatchingProblem& p) {
   return {p.omega_b.cast<double>().inverse().eval(), p.omega_a.cast<double>().inverse().eval()};
-}
-
-double distance(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C, const Eigen::MatrixXd& S) {
-  const Eigen::MatrixXd D = S - C;
-  return (D.transpose() * G * D).trace();
 }
 
 // sym(Aᵀ G (S − C)) with A = (Kᵀ S)⁻ᵀ: zero iff G (S − C) is normal to the group at S (the tangent space is
@@ -94,10 +90,10 @@ TEST(MatchingProjection, ReachesAFeasibleStationaryPointNearerThePlantedMatrix) 
       ASSERT_TRUE(p.has_value());
       SCOPED_TRACE("genus " + std::to_string(genus) + " instance " + std::to_string(k));
       EXPECT_LT(p->residual, 1e-6);
-      EXPECT_LE(p->distance, distance(G, C, start) + 1e-9);
+      EXPECT_LE(p->distance, metric_distance(G, C, start) + 1e-9);
       EXPECT_LT(tangent_gradient(G, C, f, p->S).norm(), 1e-4 * (1 + p->distance));
       const Eigen::MatrixXd planted = inst.planted.cast<double>();
-      EXPECT_LT(distance(G, p->S, planted), distance(G, C, planted));
+      EXPECT_LT(metric_distance(G, p->S, planted), metric_distance(G, C, planted));
     }
   }
 }
