@@ -17,6 +17,9 @@ std::optional<RealProjection> nearest_real_symplectic(const Eigen::MatrixXd& G, 
                                                       const Eigen::MatrixXd& K, const Eigen::MatrixXd& T,
                                                       const Eigen::MatrixXd& start, double mu, int max_steps) {
   const Eigen::Index n = C.rows();
+  constexpr double kFeasible = 1e-9;     // relative residual taken as on the group
+  constexpr double kMaxPenalty = 1e4;    // the penalty may grow up to this factor
+  const double mu0 = mu;
   auto residual = [&](const Eigen::MatrixXd& S) { return (S.transpose() * K * S - T).norm(); };
   auto merit = [&](const Eigen::MatrixXd& S) { return metric_distance(G, S, C) + mu * residual(S); };
   RealProjection out;
@@ -51,7 +54,16 @@ std::optional<RealProjection> nearest_real_symplectic(const Eigen::MatrixXd& G, 
       next = S + alpha * D;
       value = merit(next);
     }
-    if (!(value < current)) break;  // no descent left: converged as far as doubles tell
+    if (!(value < current)) {
+      // No descent on the merit although S is off the group: the penalty is too weak for this step
+      // (ill-conditioned Kᵀ C). A stronger one makes the step a descent direction again.
+      if (residual(S) > kFeasible * (1 + T.norm()) && mu < kMaxPenalty * mu0) {
+        mu *= 10;
+        current = merit(S);
+        continue;
+      }
+      break;  // no descent left: converged as far as doubles tell
+    }
     const double step = alpha * D.norm();
     out.S = std::move(next);
     current = value;

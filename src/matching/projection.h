@@ -21,7 +21,8 @@ struct RealProjection {
 /// A local minimizer of Σ_j (s_j − c_j)ᵀ G (s_j − c_j) over real S with Sᵀ K S = T (K, T antisymmetric and
 /// invertible), by Gauss–Newton SQP steps from `start` (an integer feasible matrix is a good start): each step
 /// is the exact minimizer of the objective on the linearized constraint (a Lyapunov equation, O(n³)),
-/// shortened until obj + μ‖Sᵀ K S − T‖_F drops. nullopt if Kᵀ S becomes singular or numbers non-finite.
+/// shortened until obj + μ‖Sᵀ K S − T‖_F drops; where no step drops it while S is still off the group, μ grows
+/// tenfold (up to 10⁴ μ). nullopt if Kᵀ S becomes singular or numbers non-finite.
 std::optional<RealProjection> nearest_real_symplectic(const Eigen::MatrixXd& G, const Eigen::MatrixXd& C,
                                                       const Eigen::MatrixXd& K, const Eigen::MatrixXd& T,
                                                       const Eigen::MatrixXd& start, double mu,

@@ -98,6 +98,22 @@ TEST(MatchingProjection, ReachesAFeasibleStationaryPointNearerThePlantedMatrix) 
   }
 }
 
+// Starting from C itself where Kᵀ C is ill-conditioned (g = 16, σ = 0.4, benchmark instance 1: rcond 2e-5):
+// the first steps overshoot, and with the initial penalty no step descended after six of them (residual 2.8,
+// farther from the planted matrix than C). The grown penalty reaches the group.
+TEST(MatchingProjection, IllConditionedTargetStillReachesTheGroup) {
+  const auto inst = benchmark_matching_instance(16, 0.4, 1);
+  const Forms f = forms(inst.problem);
+  const Eigen::MatrixXd& G = inst.problem.gram;
+  const Eigen::MatrixXd& C = inst.problem.target;
+  const auto p = nearest_real_symplectic(G, C, f.K, f.T, C, 100);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_LT(p->residual, 1e-6);
+  EXPECT_LT(tangent_gradient(G, C, f, p->S).norm(), 1e-4 * (1 + p->distance));
+  const Eigen::MatrixXd planted = inst.planted.cast<double>();
+  EXPECT_LT(metric_distance(G, p->S, planted), 0.8 * metric_distance(G, C, planted));
+}
+
 TEST(MatchingProjection, SingularStartIsRefused) {
   const auto inst = planted_matching_instance(3, 0.2, 10, true, 4);
   const Forms f = forms(inst.problem);
