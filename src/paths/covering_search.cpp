@@ -237,6 +237,13 @@ class StateStore {
     via[u] = h;
     return true;
   }
+  /// State (w, q) reached at distance d from state par by halfedge h: created, or relaxed when d is shorter.
+  /// The state's index, or -1 when it is settled or already as near.
+  std::int32_t reach(Index w, int q, double d, std::int32_t par, Index h) {
+    const std::int32_t u = find(q, w);
+    if (u < 0) return create(w, q, d, par, h);
+    return relax(u, d, par, h) ? u : -1;
+  }
   /// Halfedges of the tree path from the root state to state t.
   Path tree_path(std::int32_t t) const {
     Path path;
@@ -258,6 +265,22 @@ class StateStore {
   LoopSearchStats* stats_;
   StateTable table_;
 };
+
+/// Calls step(h, w, q, dw) for every halfedge h out of state (v, p) at distance d: w = head of h, q = its period,
+/// dw = d + edge length. Vertices flagged in `excluded` are skipped unless they are `endpoint`.
+template <class Step>
+void for_each_step(const Surface& s, const SurfaceGraph& graph, const PeriodCochains& cochains,
+                   PeriodTable& periods, const std::vector<char>& excluded, Index endpoint, Index v, int p,
+                   double d, Step&& step) {
+  for (Index t = graph.out_offset[v]; t < graph.out_offset[v + 1]; ++t) {
+    const Index h = graph.out_halfedge[t];
+    const Index w = s.head(h);
+    if (excluded[w] && w != endpoint) continue;
+    const Index e = s.edge(h);
+    const int q = cochains.offset[e] == cochains.offset[e + 1] ? p : periods.step(p, e, s.sign(h), cochains);
+    step(h, w, q, d + graph.edge_length[e]);
+  }
+}
 
 }  // namespace
 
@@ -298,23 +321,11 @@ std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGra
     const int p = states.period[id];
     const double d = states.dist[id];
     if (p == target && v == to) return CoverSearchResult{states.tree_path(id), d, states.vertex.size()};
-    for (Index t = graph.out_offset[v]; t < graph.out_offset[v + 1]; ++t) {
-      const Index h = graph.out_halfedge[t];
-      const Index w = s.head(h);
-      if (excluded[w] && w != to) continue;
-      const Index e = s.edge(h);
-      const int q = cochains.offset[e] == cochains.offset[e + 1] ? p : periods.step(p, e, s.sign(h), cochains);
-      const double dw = d + graph.edge_length[e];
+    for_each_step(s, graph, cochains, periods, excluded, to, v, p, d, [&](Index h, Index w, int q, double dw) {
       const double fw = dw + lower_bound(w, q);
-      if (fw >= length_bound) continue;
-      std::int32_t u = states.find(q, w);
-      if (u < 0) {
-        u = states.create(w, q, dw, id, h);
-      } else if (!states.relax(u, dw, id, h)) {
-        continue;
-      }
-      queue.emplace(fw, u);
-    }
+      if (fw >= length_bound) return;
+      if (const std::int32_t u = states.reach(w, q, dw, id, h); u >= 0) queue.emplace(fw, u);
+    });
   }
   return std::nullopt;
 }
@@ -350,13 +361,7 @@ std::optional<CoverSearchResult> cover_loop_search(const Surface& s, const Surfa
     states.settled[id] = 1;
     const Index v = states.vertex[id];
     const int p = states.period[id];
-    for (Index t = graph.out_offset[v]; t < graph.out_offset[v + 1]; ++t) {
-      const Index h = graph.out_halfedge[t];
-      const Index w = s.head(h);
-      if (excluded[w] && w != start) continue;
-      const Index e = s.edge(h);
-      const int q = cochains.offset[e] == cochains.offset[e + 1] ? p : periods.step(p, e, s.sign(h), cochains);
-      const double dw = d + graph.edge_length[e];
+    for_each_step(s, graph, cochains, periods, excluded, start, v, p, d, [&](Index h, Index w, int q, double dw) {
       // Forward: this state, then h, then the mirror of (w, q) backwards to the goal.
       if (const std::int32_t m = settled_state(periods.shifted(q, -1), w); m >= 0 && dw + states.dist[m] < best) {
         best = dw + states.dist[m];
@@ -367,15 +372,9 @@ std::optional<CoverSearchResult> cover_loop_search(const Surface& s, const Surfa
         best = dw + states.dist[f];
         best_forward = f, best_backward = id, best_edge = s.opposite(h);
       }
-      if (2 * dw >= best) continue;
-      std::int32_t u = states.find(q, w);
-      if (u < 0) {
-        u = states.create(w, q, dw, id, h);
-      } else if (!states.relax(u, dw, id, h)) {
-        continue;
-      }
-      queue.emplace(dw, u);
-    }
+      if (2 * dw >= best) return;
+      if (const std::int32_t u = states.reach(w, q, dw, id, h); u >= 0) queue.emplace(dw, u);
+    });
   }
   if (best_edge < 0) return std::nullopt;
   // Tree path to the forward state, the meeting halfedge, then the backward state's tree path reversed.
