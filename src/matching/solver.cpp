@@ -55,9 +55,15 @@ constexpr long long kHeuristicsLag = 2000;     // effort committed before a heur
 constexpr long long kHeuristicsLagFactor = 3;  // ... and at least this times the pause's own effort
 constexpr long long kDiveEffortPerColumn = 16;  // effort of the first dive on C, per column
 constexpr double kProjectionMerit = 100;     // weight (units of s) of ‖Sᵀ K S − T‖ in the projection's merit
-constexpr double kProjectedShare = 0.5;      // of the remaining time for the projected target's search,
-constexpr double kProjectedShareAfterCut = 0.75;  // ... or this after a cut dive (its dive is the only one)
-constexpr long long kProjectedEffort = 50000;  // ... and at most this effort (reproducible when it binds)
+// The projected target's search gets a share of the remaining time R (after a cut dive a larger one: its dive is
+// the only one), or R − kProvingReserve when that is more: on hard instances it finds the answers (g = 12 σ = 0.4
+// instance 2 after 29 s), while the C search after it needs its share of a short limit for proofs (g = 6 σ = 0.4
+// within 1 s) but has not closed a hard gap with more. At most kProjectedEffort (reproducible when it binds; that
+// instance needs ~25,000 nodes on S).
+constexpr double kProjectedShare = 0.5;
+constexpr double kProjectedShareAfterCut = 0.75;
+constexpr double kProvingReserve = 15;  // seconds
+constexpr long long kProjectedEffort = 200000;
 
 struct Candidates {
   VectorXl z0;              // a point of the coset z0 + L_F
@@ -369,8 +375,9 @@ class Solver {
     MatchingOptions options = opt_;
     options.runner_up = false;
     options.progress = nullptr;
+    const double remaining = std::max(0.0, opt_.time_limit - elapsed());
     const double share = dive_cut_ ? kProjectedShareAfterCut : kProjectedShare;
-    options.time_limit = share * std::max(0.0, opt_.time_limit - elapsed());
+    options.time_limit = std::max(share * remaining, remaining - kProvingReserve);
     Solver projected(G_, projection->S, K_, T_, options);
     projected.projected_ = true;
     projected.effort_limit_ = kProjectedEffort;
