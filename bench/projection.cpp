@@ -4,7 +4,8 @@
 // Per instance: squared G-distances of the planted matrix M* from C and from the projection S, of S from C; the
 // projection's residual, steps and time; and log₁₀ of the number of integer points nearer (in the G-metric) to
 // a column of the target than M*'s column, summed over the columns (a lower bound of the search effort; "≥"
-// where a column's count hit the cap). With --search-seconds, the exact solver also runs on target S alone.
+// where a column's count hit the cap). With --search-seconds, the exact solver also runs on target S alone (and
+// the seconds until its incumbent reached the planted matrix's objective on S).
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <chrono>
@@ -64,8 +65,8 @@ int main(int argc, char** argv) {
     }
   if (instances < 1 || !(search_seconds >= 0) || genera.empty() || sigmas.empty()) return usage();
   std::printf("| g | sigma | k | d(M*, C) | d(M*, S) | ratio | d(S, C) | residual | steps | ms | log10 ranks C | "
-              "log10 ranks S |%s\n", search_seconds > 0 ? " search on S | obj/planted |" : "");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|%s\n", search_seconds > 0 ? "---|---|" : "");
+              "log10 ranks S |%s\n", search_seconds > 0 ? " search on S | obj/planted | s to planted on S |" : "");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|%s\n", search_seconds > 0 ? "---|---|---|" : "");
   for (int g : genera)
     for (double sigma : sigmas)
       for (int k = 0; k < instances; ++k) {
@@ -94,9 +95,19 @@ int main(int argc, char** argv) {
           homap::MatchingOptions options;
           options.time_limit = search_seconds;
           options.runner_up = false;
+          // When the incumbent first reached the planted matrix's objective on S (progress reports come at least
+          // every 0.5 s and at every level, so this is accurate to about that).
+          const double planted_on_s = homap::matching_objective(on_s, inst.planted);
+          double reached = -1;
+          options.progress = [&](double t, double best, double, long long) {
+            if (reached < 0 && best <= planted_on_s * (1 + 1e-12)) reached = t;
+          };
           const homap::MatchingResult r = homap::solve_symplectic_matching(on_s, options);
-          std::printf(" %s | %.2f |", homap::to_string(r.status).c_str(),
-                      homap::matching_objective(p, r.cohomology_map) / homap::matching_objective(p, inst.planted));
+          if (reached < 0 && r.objective <= planted_on_s * (1 + 1e-12)) reached = r.seconds;
+          char when[32] = "-";
+          if (reached >= 0) std::snprintf(when, sizeof when, "%.2f", reached);
+          std::printf(" %s | %.2f | %s |", homap::to_string(r.status).c_str(),
+                      homap::matching_objective(p, r.cohomology_map) / homap::matching_objective(p, inst.planted), when);
         }
         std::printf("\n");
         std::fflush(stdout);

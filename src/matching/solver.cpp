@@ -57,7 +57,7 @@ constexpr long long kDiveEffortPerColumn = 16;  // effort of the first dive on C
 constexpr double kProjectionMerit = 100;     // weight (units of s) of ‖Sᵀ K S − T‖ in the projection's merit
 // The projected target's search gets a share of the remaining time R (after a cut dive a larger one: its dive is
 // the only one), or R − kProvingReserve when that is more: on hard instances it finds the answers (g = 12 σ = 0.4
-// instance 2 after 29 s), while the C search after it needs its share of a short limit for proofs (g = 6 σ = 0.4
+// instance 2 after 21 s), while the C search after it needs its share of a short limit for proofs (g = 6 σ = 0.4
 // within 1 s) but has not closed a hard gap with more. At most kProjectedEffort (reproducible when it binds; that
 // instance needs ~25,000 nodes on S).
 constexpr double kProjectedShare = 0.5;
