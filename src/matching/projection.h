@@ -15,7 +15,7 @@ struct RealProjection {
   Eigen::MatrixXd S;      ///< the local minimizer reached
   double distance = 0;    ///< Σ_j (s_j − c_j)ᵀ G (s_j − c_j)
   double residual = 0;    ///< ‖Sᵀ K S − T‖_F (tiny once converged)
-  int steps = 0;
+  int steps = 0;          ///< iterations, including the (at most four) that only raised the penalty
 };
 
 /// A local minimizer of Σ_j (s_j − c_j)ᵀ G (s_j − c_j) over real S with Sᵀ K S = T (K, T antisymmetric and
