@@ -33,7 +33,8 @@ struct MatchingOptions {
   /// only the time differs. Heuristics pauses run on one more thread beside them when threads > 1.
   int threads = 0;
   static constexpr int kMaxThreads = 1024;  ///< larger counts are rejected
-  /// Called now and then during long solves (elapsed seconds, best objective, lower bound, nodes).
+  /// Called about every 0.5 s during long solves (elapsed seconds, best objective, lower bound, nodes), one call at
+  /// a time but possibly from another thread than the caller's; values never move the wrong way.
   std::function<void(double, double, double, long long)> progress;
 };
 

@@ -284,7 +284,16 @@ class Solver {
   MatchingOptions opt_;
   double s_ = 1, ru_gap_ = 0;
   std::chrono::steady_clock::time_point start_;
-  double last_progress_ = 0;
+  // Progress reports: from the thread that ticks, and while the root's subtrees run (where the main solver only
+  // ticks at commits, seconds apart on hard levels) also from a heartbeat thread; one report at a time.
+  struct ProgressState {
+    std::mutex mutex;
+    double last = 0;                   // under mutex: time of the last report
+    long long last_nodes = 0;          // under mutex: reported node counts never decrease
+    std::atomic<double> last_seen{0};  // a copy of last, read without the lock
+    std::atomic<long long> committed_nodes{0};  // nodes_ as of the last commit (the heartbeat's count)
+  };
+  std::shared_ptr<ProgressState> progress_ = std::make_shared<ProgressState>();
   long long nodes_ = 0;
   bool timed_out_ = false, dive_ = false, ignore_limit_ = false, found_ = false, optimum_proven_ = false;
   bool improving_ = false;       // neighbourhood search: only strictly better matrices count
@@ -330,13 +339,54 @@ class Solver {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
 
-  void report_progress(bool force) {
+  void report_progress(bool force) { report_progress(force, nodes_); }
+
+  void report_progress(bool force, long long nodes) {
     if (!opt_.progress) return;
+    ProgressState& p = *progress_;
+    if (!force && elapsed() - p.last_seen.load(std::memory_order_relaxed) < 0.5) return;  // the common case
+    std::lock_guard<std::mutex> lock(p.mutex);
     const double t = elapsed();
-    if (!force && t - last_progress_ < 0.5) return;
-    last_progress_ = t;
-    opt_.progress(t, best_objective(), lower_, nodes_);
+    if (!force && t - p.last < 0.5) return;
+    p.last = t;
+    p.last_seen.store(t, std::memory_order_relaxed);
+    p.last_nodes = std::max(p.last_nodes, nodes);
+    opt_.progress(t, best_objective(), lower_, p.last_nodes);
   }
+
+  /// While alive, reports progress every 0.5 s from its own thread (at the last commit's node count): the root's
+  /// subtrees only commit when one finishes, and on hard levels one can take seconds. No thread, no heartbeat.
+  class Heartbeat {
+   public:
+    explicit Heartbeat(Solver& solver) {
+      if (!solver.opt_.progress) return;
+      try {
+        thread_ = std::thread([this, &solver] {
+          std::unique_lock<std::mutex> lock(mutex_);
+          while (!stopped_.wait_for(lock, std::chrono::milliseconds(500), [this] { return done_; }))
+            solver.report_progress(false, solver.progress_->committed_nodes.load(std::memory_order_relaxed));
+        });
+      } catch (const std::system_error&) {
+      }
+    }
+    ~Heartbeat() {
+      if (!thread_.joinable()) return;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        done_ = true;
+      }
+      stopped_.notify_all();
+      thread_.join();
+    }
+    Heartbeat(const Heartbeat&) = delete;
+    Heartbeat& operator=(const Heartbeat&) = delete;
+
+   private:
+    std::mutex mutex_;
+    std::condition_variable stopped_;
+    bool done_ = false;
+    std::thread thread_;
+  };
 
   /// Checks the clock (a few tens of ns, cheap next to any caller); true once the time limit has passed.
   /// The dive obeys it too: the symplectic fallback guarantees an incumbent.
@@ -1504,6 +1554,7 @@ class Solver {
         Result& res = results[committed];
         lock.unlock();
         take(res);
+        progress_->committed_nodes.store(nodes_, std::memory_order_relaxed);
         tick();  // the main solver's clock and progress report
         // A pause's incumbents enter at the first commit with effort >= launch + max(lag, factor · its own
         // effort E): reproducible, and the search rarely waits for it. While it runs, E so far bounds the merge
@@ -1578,6 +1629,8 @@ class Solver {
     const int threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads_), count));
     std::vector<std::unique_ptr<Solver>> workers;
     for (int t = 0; t < threads; ++t) workers.push_back(worker_copy());
+    progress_->committed_nodes.store(nodes_, std::memory_order_relaxed);
+    const Heartbeat heartbeat(*this);  // until the subtrees are done (it reads only atomics and lower_)
     std::vector<std::thread> pool;
     std::exception_ptr crash;  // not from a subtree (allocation failure while committing)
     std::mutex crash_mutex;
@@ -1641,7 +1694,12 @@ class Solver {
   /// A copy for another thread: same problem, level and flags, shared stop flag, its own incumbents (a copy
   /// of the current ones, logged) and counters; never pauses for heuristics itself.
   std::unique_ptr<Solver> worker_copy() const {
-    auto w = std::make_unique<Solver>(*this);
+    std::unique_ptr<Solver> w;
+    {
+      // Copying opt_ copies the progress callback's state, which a heartbeat's report may be changing.
+      std::lock_guard<std::mutex> lock(progress_->mutex);
+      w = std::make_unique<Solver>(*this);
+    }
     w->worker_ = true;
     w->in_subtrees_ = false;
     w->opt_.progress = nullptr;

@@ -1,11 +1,12 @@
 // Tests of the projection of the target onto the real symplectic group (the exact search's primal guide):
 // known minimizers (a point already on the group, a point moved along the normal space), first-order
 // optimality and feasibility on planted instances, failure on a singular start, and the large-genus answers
-// it buys the solver.
+// it buys the solver, reported by progress callbacks that keep coming during long subtrees.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -173,6 +174,31 @@ TEST(MatchingProjection, ProgressReportsStayOnTheCallersScale) {
     EXPECT_GE(reports[i].nodes, reports[i - 1].nodes);
     EXPECT_LE(reports[i].best, reports[i - 1].best + 1e-9);
   }
+}
+
+// Reports come every 0.5 s also while one root subtree runs for seconds (the commits that used to carry them
+// were 2.2 s apart in this solve, 5.6 s with 10 s; a heartbeat thread now reports in between), in order.
+TEST(MatchingProjection, ProgressReportsKeepComingDuringLongSubtrees) {
+  const auto inst = benchmark_matching_instance(16, 0.4, 0);
+  std::vector<double> times;
+  std::vector<long long> nodes;
+  MatchingOptions options;
+  options.time_limit = 6;
+  options.runner_up = false;
+  options.threads = 2;
+  options.progress = [&](double t, double, double, long long n) {
+    times.push_back(t);
+    nodes.push_back(n);
+  };
+  const MatchingResult r = solve_symplectic_matching(inst.problem, options);
+  ASSERT_GE(times.size(), 6u);
+  double gap = times.front();
+  for (size_t i = 1; i < times.size(); ++i) {
+    gap = std::max(gap, times[i] - times[i - 1]);
+    EXPECT_GE(nodes[i], nodes[i - 1]);
+  }
+  EXPECT_LE(gap, 1.5) << "longest silence between progress reports";
+  EXPECT_LE(times.back(), r.seconds + 1e-3);
 }
 
 }  // namespace
