@@ -99,11 +99,12 @@ int main(int argc, char** argv) {
           // every 0.5 s and at every level, so this is accurate to about that).
           const double planted_on_s = homap::matching_objective(on_s, inst.planted);
           double reached = -1;
-          options.progress = [&](double t, double best, double, long long) {
+          auto note = [&](double t, double best) {
             if (reached < 0 && best <= planted_on_s * (1 + 1e-12)) reached = t;
           };
+          options.progress = [&](double t, double best, double, long long) { note(t, best); };
           const homap::MatchingResult r = homap::solve_symplectic_matching(on_s, options);
-          if (reached < 0 && r.objective <= planted_on_s * (1 + 1e-12)) reached = r.seconds;
+          note(r.seconds, r.objective);
           char when[32] = "-";
           if (reached >= 0) std::snprintf(when, sizeof when, "%.2f", reached);
           std::printf(" %s | %.2f | %s |", homap::to_string(r.status).c_str(),

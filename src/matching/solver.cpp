@@ -288,9 +288,8 @@ class Solver {
   // ticks at commits, seconds apart on hard levels) also from a heartbeat thread; one report at a time.
   struct ProgressState {
     std::mutex mutex;
-    double last = 0;                   // under mutex: time of the last report
+    std::atomic<double> last{0};       // time of the last report: written under mutex, read also without it
     long long last_nodes = 0;          // under mutex: reported node counts never decrease
-    std::atomic<double> last_seen{0};  // a copy of last, read without the lock
     std::atomic<long long> committed_nodes{0};  // nodes_ as of the last commit (the heartbeat's count)
   };
   std::shared_ptr<ProgressState> progress_ = std::make_shared<ProgressState>();
@@ -344,12 +343,11 @@ class Solver {
   void report_progress(bool force, long long nodes) {
     if (!opt_.progress) return;
     ProgressState& p = *progress_;
-    if (!force && elapsed() - p.last_seen.load(std::memory_order_relaxed) < 0.5) return;  // the common case
+    if (!force && elapsed() - p.last.load(std::memory_order_relaxed) < 0.5) return;  // the common case
     std::lock_guard<std::mutex> lock(p.mutex);
     const double t = elapsed();
-    if (!force && t - p.last < 0.5) return;
-    p.last = t;
-    p.last_seen.store(t, std::memory_order_relaxed);
+    if (!force && t - p.last.load(std::memory_order_relaxed) < 0.5) return;
+    p.last.store(t, std::memory_order_relaxed);
     p.last_nodes = std::max(p.last_nodes, nodes);
     opt_.progress(t, best_objective(), lower_, p.last_nodes);
   }

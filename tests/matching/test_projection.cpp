@@ -177,7 +177,7 @@ TEST(MatchingProjection, ProgressReportsStayOnTheCallersScale) {
 }
 
 // Reports come every 0.5 s also while one root subtree runs for seconds (the commits that used to carry them
-// were 2.2 s apart in this solve, 5.6 s with 10 s; a heartbeat thread now reports in between), in order.
+// were 2.2–2.5 s apart in this solve, 5.6 s with 10 s; a heartbeat thread now reports in between), in order.
 TEST(MatchingProjection, ProgressReportsKeepComingDuringLongSubtrees) {
   const auto inst = benchmark_matching_instance(16, 0.4, 0);
   std::vector<double> times;
