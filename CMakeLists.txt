@@ -60,13 +60,14 @@ homap_stage(harmonic  DEPS homap_homology homap_operators)                  # ha
 homap_stage(paths     DEPS homap_homology PRIVATE_DEPS fmt::fmt)            # homology-constrained shortest loops, transfer
 homap_stage(matching  DEPS Threads::Threads)                                # exact symplectic matching solver
 homap_stage(maps      DEPS homap_harmonic homap_operators PRIVATE_DEPS homap_io embree) # input maps, transport
-homap_stage(infer     DEPS homap_maps homap_matching homap_io nlohmann_json::nlohmann_json)
+homap_stage(degrade   DEPS homap_maps)                                     # sampling, outliers, geodesic noise (Fig. 12)
+homap_stage(infer     DEPS homap_maps homap_matching homap_io nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
 homap_stage(report    DEPS homap_surface homap_io nlohmann_json::nlohmann_json) # HTML report, exports (no solver)
 include(report/viewer/viewer.cmake)                                         # three.js viewer bundled into homap_report
 
 add_library(homap INTERFACE)
 target_link_libraries(homap INTERFACE homap_surface homap_io homap_generate homap_operators homap_homology
-                      homap_harmonic homap_matching homap_maps homap_infer homap_report homap_paths)
+                      homap_harmonic homap_matching homap_maps homap_degrade homap_infer homap_report homap_paths)
 
 # The command-line tool: cli/main.cpp dispatches to one file per subcommand.
 file(GLOB HOMAP_CLI_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -26,7 +26,8 @@ struct InferArgs {
   Index root_a = -1, root_b = -1;
   std::string loops_a, loops_b;
   std::string objective = "alignment", metric = "edges";
-  double time_limit = 60, smoothness = 1e-3;
+  double time_limit = 60;
+  std::string smoothness = "auto";
   int threads = 0;
   bool quiet = false, verbose = false;
 };
@@ -62,7 +63,8 @@ void check_map_source(const InferArgs& o) {
 
 std::unique_ptr<InputMap> make_map(const InferArgs& o, const Surface& a, const Surface& b) {
   TransportOptions transport;
-  transport.smoothness_weight = o.smoothness;
+  transport.automatic_smoothness = o.smoothness == "auto";
+  if (!transport.automatic_smoothness) transport.smoothness_weight = std::stod(o.smoothness);
   if (!o.vtpm.empty()) return vtpm_map(a, b, o.vtpm, transport);
   if (!o.v2v.empty()) return v2v_map(a, b, o.v2v, transport);
   if (!o.landmarks.empty()) return landmark_map(a, b, o.landmarks[0], o.landmarks[1], transport);
@@ -150,8 +152,10 @@ int run_infer(const InferArgs& o) {
     log(1, fmt::format("warning:    the map carries no information about A's cohomology class(es) {} (their "
                        "transported forms round to 0); those matching columns follow from the constraints alone",
                        fmt::join(r.matching.uninformative_columns, ", ")));
-  log(2, fmt::format("            map: {} samples, {} clamped, {} filled, {} near zero", r.map_stats.samples,
-                     r.map_stats.clamped, r.map_stats.filled, r.map_stats.near_zero));
+  log(2, fmt::format("            map: {} samples, {} clamped, {} filled, {} near zero, smoothness {:g}, {:.0f} % "
+                     "consistent with their neighbours",
+                     r.map_stats.samples, r.map_stats.clamped, r.map_stats.filled, r.map_stats.near_zero,
+                     r.map_stats.smoothness, 100 * r.map_stats.inlier_share));
 
   const std::string json = result_json(r, a, b);
   write_atomically(o.output, [&](std::ostream& out) { out << json; });
@@ -241,8 +245,10 @@ const Registration registration{Command{
           ->check(CLI::NonNegativeNumber);
       sub.add_option("--threads", o->threads, "solver threads (0: one per core, default; same answer for any)")
           ->check(CLI::NonNegativeNumber);
-      sub.add_option("--smoothness", o->smoothness, "weight of the harmonic regularizer in transport (1e-3)")
-          ->check(CLI::NonNegativeNumber);
+      sub.add_option("--smoothness", o->smoothness,
+                     "weight of the harmonic regularizer in transport: auto (default: chosen per point map by "
+                     "cross-validation) or a positive number")
+          ->check(CLI::IsMember({"auto"}) | CLI::PositiveNumber);
       sub.add_option("--report", o->report, "also write a self-contained interactive HTML report");
       sub.add_flag("-q,--quiet", o->quiet, "no progress output");
       sub.add_flag("-v,--verbose", o->verbose, "more progress output");

@@ -3,7 +3,7 @@
 # Usage: scripts/install-deps.sh [--with-browser]
 set -euo pipefail
 PKGS=(build-essential cmake ninja-build pkg-config
-      libeigen3-dev libsuitesparse-dev libopenblas-dev libopenmesh-dev libembree-dev libspectra-dev
+      libeigen3-dev libsuitesparse-dev libopenblas-dev libopenmesh-dev libembree-dev libspectra-dev libnanoflann-dev
       libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
       pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest)
 # Node.js + npm only for the HTML report's build and browser test; keep an existing install.

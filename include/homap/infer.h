@@ -26,18 +26,45 @@ FormMetric parse_form_metric(const std::string& name);   // "edges" | "hodge"
 std::string to_string(Objective objective);
 std::string to_string(FormMetric metric);
 
+/// How well the input map determines the answer (docs/confidence.md). A column is determined when every
+/// resampled inference agrees on it and its transported class c̄_j lies close to the answer's column; the
+/// answer is determined when every column is and the runner-up is far enough (kMinMargin).
+struct ColumnConfidence {
+  double agreement = 1;  ///< share of the resampled inferences whose column j equals the answer's
+  double fit = 0;        ///< ‖c_j − m̄_j‖_G / ‖m̄_j‖_G: distance of the transported class from the answer's column
+  bool determined = true;
+};
+struct AnswerConfidence {
+  bool determined = true;
+  double margin = 0;   ///< (runner-up objective − optimum) / s, s = det(G)^{1/2g} the lattice unit
+  int resamples = 0;   ///< resampled inferences run (0 for operator maps or when switched off)
+  /// Mean over resamples and columns of (c_j^resampled − c_j)ᵀ G (c_j^resampled − c_j): the noise of the target.
+  double target_spread = 0;
+  /// (runner-up objective − optimum) / (2 target_spread): the log-likelihood ratio of the answer over the
+  /// runner-up if the target's errors were Gaussian with that spread (0 without resamples).
+  double evidence = 0;
+  std::vector<ColumnConfidence> columns;
+  std::vector<std::string> warnings;  ///< plain-language reasons when the answer is not determined
+};
+inline constexpr double kMaxColumnFit = 0.35;
+inline constexpr double kMinMargin = 0.5;
+
 struct InferOptions {
   TreeCotreeOptions basis_a, basis_b;                            ///< tree-cotree roots
   std::optional<std::vector<std::vector<Index>>> loops_a, loops_b;  ///< user bases (closed vertex sequences)
   Objective objective = Objective::Alignment;
   FormMetric metric = FormMetric::EdgeSum;
   MatchingOptions matching;
+  /// Resampled inferences for the confidence report (point maps): each on a random share of the
+  /// correspondences, with the smoothness chosen for the full map. 0 switches resampling off.
+  int confidence_resamples = 8;
+  double resample_share = 0.5;
   /// Called after each stage with its name and duration in seconds (for progress output).
   std::function<void(const std::string&, double)> on_stage;
 };
 
 struct StageTimings {
-  double load = 0, basis = 0, harmonic = 0, transport = 0, solve = 0, total = 0;
+  double load = 0, basis = 0, harmonic = 0, transport = 0, solve = 0, confidence = 0, total = 0;
 };
 
 struct InferResult {
@@ -54,12 +81,32 @@ struct InferResult {
   MatchingResult matching;            ///< cohomology map M̄, homology map M = M̄^{-T}, bounds, runner-up
   double residual_constant = 0;       ///< objective of Eq. (17)/(18) = matching.objective + residual_constant
   TransportStats map_stats;
+  AnswerConfidence confidence;
   StageTimings timings;               ///< `load` is left for the caller to fill
 };
+
+/// The stages that depend on the surfaces alone (bases, harmonic bases, A's periodic potentials), computed once
+/// to infer from several maps between the same pair. Throws InputError when the genera differ (naming both),
+/// both are 0, or a user basis is invalid.
+struct PreparedPair {
+  int genus = 0;
+  HomologyBasis basis_a, basis_b;
+  HarmonicBasis harmonic_a, harmonic_b;
+  Eigen::MatrixXcd potentials_a;
+  double basis_seconds = 0, harmonic_seconds = 0;
+};
+PreparedPair prepare_pair(const Surface& a, const Surface& b, const InferOptions& options = {});
 
 /// Throws InputError when the genera differ (naming both) or a user basis is invalid.
 InferResult infer_homology_map(const Surface& a, const Surface& b, const InputMap& map,
                                const InferOptions& options = {});
+/// The same from prepared surfaces (options.basis_*, loops_* were used by prepare_pair and are ignored here).
+InferResult infer_homology_map(const Surface& a, const Surface& b, const PreparedPair& prepared,
+                               const InputMap& map, const InferOptions& options = {});
+
+/// The confidence of an inference (called by infer_homology_map; exposed for tests and benchmarks).
+AnswerConfidence assess_confidence(const Surface& a, const Surface& b, const PreparedPair& prepared,
+                                   const InputMap& map, const InferResult& result, const InferOptions& options);
 
 /// The result as the JSON text documented in docs/result-format.md.
 std::string result_json(const InferResult& result, const Surface& a, const Surface& b);

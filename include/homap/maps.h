@@ -16,6 +16,7 @@
 // is positive semi-definite.
 #include <Eigen/Core>
 #include <Eigen/Sparse>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,6 +41,8 @@ struct TransportStats {
   Index clamped = 0;               ///< barycentric coordinates clamped into the triangle on reading
   Index filled = 0;                ///< B vertices filled by harmonic least squares (operator maps)
   Index near_zero = 0;             ///< B vertices whose transported value had near-zero modulus
+  double smoothness = 0;           ///< smoothness weight w used (chosen by cross-validation when automatic)
+  double inlier_share = 1;         ///< point maps: fitted share of correspondences consistent with their neighbours
 };
 
 struct Correspondences;
@@ -52,6 +55,14 @@ class InputMap {
   virtual Eigen::MatrixXcd transport(const Eigen::MatrixXcd& fields_on_a, TransportStats& stats) const = 0;
   /// The point correspondences behind a point map (kinds 1–4, 7), for display; null for operator maps.
   virtual const Correspondences* correspondences() const { return nullptr; }
+  /// Point maps: `count` transports of the same fields, each from a random `share` of the correspondences, with
+  /// the smoothness weight `smoothness` (the one transport() chose), for resampling the inference; deterministic
+  /// for a seed. Empty for operator maps.
+  virtual std::vector<Eigen::MatrixXcd> resampled_transports(const Eigen::MatrixXcd& /*fields_on_a*/,
+                                                             double /*smoothness*/, int /*count*/, double /*share*/,
+                                                             std::uint64_t /*seed*/) const {
+    return {};
+  }
 };
 
 /// Point correspondences (pa, pb): B's fields are the least-squares minimizer of Σ |z(pb) − z(pa)|² +
@@ -68,7 +79,14 @@ struct TransportOptions {
   /// A transported value with |z| below this is "near zero": not normalized (point maps) or filled (operator
   /// maps). Inputs are unit-modulus, so transported values are weighted averages of modulus ≤ 1.
   double near_zero_modulus = 1e-6;
+  /// Point maps: choose w per map by 3-fold cross-validation (the w in kSmoothnessGrid whose fit best predicts
+  /// the held-out correspondences' values) instead of smoothness_weight, which operator maps always use.
+  bool automatic_smoothness = true;
+  /// Point maps: weight each correspondence by its neighbourhood consensus (outliers lose their weight).
+  bool consensus_weights = true;
 };
+/// The candidate weights of automatic smoothness.
+inline constexpr double kSmoothnessGrid[] = {1e-3, 1e-2, 1e-1, 1, 10, 100, 1000};
 
 /// The point map of kinds 1–4 and 7. Throws InputError when `pairs` is empty, the two sides differ in length,
 /// or a point's face is out of range or its coordinates are not finite. The factorization happens here.
@@ -135,6 +153,8 @@ struct SampleCorrespondences {
 };
 /// One pair per line: `fa ua va fb ub vb` (faces and SurfacePoint coordinates on A and B). '#' comments.
 SampleCorrespondences read_samples(const std::string& path, const Surface& a, const Surface& b);
+/// Writes correspondences in the format read_samples reads (atomically, coordinates round-trip exactly).
+void write_samples(const std::string& path, const Correspondences& pairs);
 std::unique_ptr<InputMap> samples_map(const Surface& a, const Surface& b, const std::string& path,
                                       const TransportOptions& options = {});
 

@@ -33,6 +33,9 @@ class PositiveDefiniteSolver {
   PositiveDefiniteSolver(const PositiveDefiniteSolver&) = delete;
   PositiveDefiniteSolver& operator=(const PositiveDefiniteSolver&) = delete;
   Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) const;
+  /// Factorizes a matrix with the same sparsity pattern as the constructor's (explicit zeros count), reusing its
+  /// ordering and symbolic analysis. Throws NumericalError like the constructor (and for another size).
+  void refactorize(const SparseMatrix& A);
   Index size() const;
 
  private:

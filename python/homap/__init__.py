@@ -21,7 +21,7 @@ from ._result import Result
 
 __all__ = [
     "Result", "read_mesh", "write_mesh", "generate", "homology_basis", "harmonic_basis", "homology_coordinates",
-    "shortest_loop_in_class", "cotan_laplacian", "lumped_mass", "laplacian_eigenbasis", "infer", "solve",
+    "shortest_loop_in_class", "cotan_laplacian", "lumped_mass", "laplacian_eigenbasis", "infer", "degrade", "solve",
     "benchmark_instance",
 ]
 
@@ -256,6 +256,49 @@ def _samples(a, b, samples, smoothness):
     return _homap.correspondence_map(a, b, fa, uva, fb, uvb, "samples", clamped_a + clamped_b, smoothness)
 
 
+def _smoothness(x):
+    if isinstance(x, str):
+        if x != "auto":
+            raise ValueError(f"smoothness: expected 'auto' or a positive number, got {x!r}")
+        return None
+    return _v.real(x, "smoothness", 0)
+
+
+def _point_map(a, b, vtpm, v2v, samples, name):
+    given = [k for k, x in (("vtpm", vtpm), ("v2v", v2v), ("samples", samples)) if x is not None]
+    if len(given) != 1:
+        raise ValueError(f"{name}: exactly one of vtpm, v2v or samples is needed; {len(given)} given")
+    if vtpm is not None:
+        return _vtpm(a, b, vtpm, None)
+    if v2v is not None:
+        return _v2v(a, b, v2v, None)
+    return _samples(a, b, samples, None)
+
+
+def degrade(VA, FA, VB, FB, *, vtpm=None, v2v=None, samples=None, n=2400, keep=None, outliers=0.0, noise=0.0,
+            seed=0):
+    """Degrades a point map as in the paper's Fig. 12 (``homap degrade``): draws ``n`` of its correspondences,
+    keeps ``keep`` of them, permutes the images of a share ``outliers`` (0..1) among themselves (none stays in
+    place) and moves every image along a straightest geodesic of length ``noise`` x B's bounding-box diagonal
+    in a random direction. Deterministic for a seed.
+
+    The map is ``vtpm``, ``v2v`` or ``samples`` in any form :func:`infer` takes. Returns ``(face_a, bary_a,
+    face_b, bary_b)``, the form ``infer(samples=...)`` takes.
+    """
+    a = _surface(VA, FA, "A")
+    b = _surface(VB, FB, "B")
+    m = _point_map(a, b, vtpm, v2v, samples, "degrade")
+    n = _v.integer(n, "n", 1, 2**31)
+    keep = None if keep is None else _v.integer(keep, "keep", 1, 2**31)
+    outliers = _v.real(outliers, "outliers", 0)
+    if outliers > 1:
+        raise ValueError(f"outliers: expected a fraction in [0, 1], got {outliers}")
+    noise = _v.real(noise, "noise", 0)
+    seed = _v.integer(seed, "seed", 0, 2**63)
+    fa, ba, fb, bb = _homap.degrade(a, b, m, n, keep, outliers, noise, seed)
+    return np.array(fa), np.array(ba), np.array(fb), np.array(bb)
+
+
 def _dense_or_file(x, name):
     if _v.is_path(x):
         return _homap.read_dense_matrix(_v.existing_file(x, name))
@@ -333,7 +376,7 @@ def _projection(a, b, align_landmarks, align_scale, smoothness):
 
 def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, fmap=None, softmap=None,
           project=False, align_landmarks=None, align_scale=False, objective="alignment", metric="edges",
-          time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness=1e-3,
+          time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness="auto",
           fmap_transposed=False, softmap_transposed=False, threads=0):
     """Infers the homology map A -> B from an input map (the whole method, as ``homap infer``).
 
@@ -362,8 +405,9 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
     Options: ``objective`` "alignment" (Eq. 18) or "integral" (Eq. 17); ``metric`` "edges" or "hodge";
     ``time_limit`` solver seconds (best-so-far and a certified bound on expiry, ``status`` "time_limit");
     ``root_a``, ``root_b`` tree-cotree roots; ``loops_a``, ``loops_b`` user bases (2g closed vertex sequences);
-    ``smoothness`` weight of the harmonic regularizer in transport; ``threads`` solver threads (0: one per
-    core; the answer does not depend on it).
+    ``smoothness`` weight of the harmonic regularizer in transport: "auto" (default) chooses it per point map by
+    cross-validation on the correspondences, a number fixes it; ``threads`` solver threads (0: one per core; the
+    answer does not depend on it).
 
     Returns a :class:`Result` (the fields of result.json as numpy arrays).
     """
@@ -382,7 +426,7 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
     if metric not in ("edges", "hodge"):
         raise ValueError(f"metric: expected 'edges' or 'hodge', got {metric!r}")
     time_limit = _v.real(time_limit, "time_limit", 0)
-    smoothness = _v.real(smoothness, "smoothness", 0)
+    smoothness = _smoothness(smoothness)
     threads = _v.integer(threads, "threads", 0, 1025)
 
     a = _surface(VA, FA, "A")

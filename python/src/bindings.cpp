@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "homap/degrade.h"
 #include "homap/error.h"
 #include "homap/generate.h"
 #include "homap/harmonic.h"
@@ -38,10 +39,23 @@ std::vector<SurfacePoint> surface_points(const VectorXi& face, const MatrixX2d& 
   return points;
 }
 
-TransportOptions transport_options(double smoothness) {
+// smoothness None: chosen per map by cross-validation (point maps; operator maps fill with the default weight).
+TransportOptions transport_options(std::optional<double> smoothness) {
   TransportOptions options;
-  options.smoothness_weight = smoothness;
+  options.automatic_smoothness = !smoothness;
+  if (smoothness) options.smoothness_weight = *smoothness;
   return options;
+}
+
+// (face (k,), barycentric weights (k, 3)) of surface points.
+py::tuple point_arrays(const std::vector<SurfacePoint>& points) {
+  VectorXi face(Index(points.size()));
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> bary(Index(points.size()), 3);
+  for (size_t i = 0; i < points.size(); ++i) {
+    face[Index(i)] = points[i].face;
+    bary.row(Index(i)) << 1 - points[i].u - points[i].v, points[i].u, points[i].v;
+  }
+  return py::make_tuple(face, bary);
 }
 
 VertexLoops vertex_loops(const Surface& s, const HomologyBasis& basis) {
@@ -185,7 +199,7 @@ PYBIND11_MODULE(_homap, m) {
   m.def(
       "correspondence_map",
       [](const Surface& a, const Surface& b, const VectorXi& face_a, const MatrixX2d& uv_a, const VectorXi& face_b,
-         const MatrixX2d& uv_b, const std::string& kind, Index clamped, double smoothness) {
+         const MatrixX2d& uv_b, const std::string& kind, Index clamped, std::optional<double> smoothness) {
         Correspondences pairs{surface_points(face_a, uv_a), surface_points(face_b, uv_b)};
         return make_correspondence_map(a, b, std::move(pairs), kind, clamped, transport_options(smoothness));
       },
@@ -193,7 +207,7 @@ PYBIND11_MODULE(_homap, m) {
   m.def(
       "file_map",
       [](const Surface& a, const Surface& b, const std::string& kind, const std::vector<std::string>& paths,
-         double smoothness) -> std::unique_ptr<InputMap> {
+         std::optional<double> smoothness) -> std::unique_ptr<InputMap> {
         const TransportOptions t = transport_options(smoothness);
         if (kind == "vtpm") return vtpm_map(a, b, paths.at(0), t);
         if (kind == "v2v") return v2v_map(a, b, paths.at(0), t);
@@ -206,7 +220,7 @@ PYBIND11_MODULE(_homap, m) {
   m.def(
       "functional_map",
       [](const Surface& a, const Surface& b, Eigen::MatrixXd C, Eigen::MatrixXd phi_a, Eigen::MatrixXd phi_b,
-         bool transposed, double smoothness) {
+         bool transposed, std::optional<double> smoothness) {
         FunctionalMapOptions options;
         options.transposed = transposed;
         options.transport = transport_options(smoothness);
@@ -216,18 +230,35 @@ PYBIND11_MODULE(_homap, m) {
   m.def(
       "functional_map_files",
       [](const Surface& a, const Surface& b, const std::string& c_path, const std::string& phi_a,
-         const std::string& phi_b, bool transposed, double smoothness) {
+         const std::string& phi_b, bool transposed, std::optional<double> smoothness) {
         FunctionalMapOptions options;
         options.transposed = transposed;
         options.transport = transport_options(smoothness);
         return functional_map(a, b, c_path, phi_a, phi_b, options);
       },
       keep_surfaces, keep_b);
+  m.def(
+      "degrade",
+      [](const Surface& a, const Surface& b, const InputMap& map, Index samples, std::optional<Index> keep,
+         double outliers, double noise, unsigned long long seed) {
+        const Correspondences* dense = map.correspondences();
+        if (!dense) throw InputError("degrade: the map has no point correspondences to degrade");
+        DegradeOptions o;
+        o.samples = samples;
+        o.keep = keep;
+        o.outliers = outliers;
+        o.noise = noise;
+        o.seed = seed;
+        const Correspondences out = degrade_correspondences(a, b, *dense, o);
+        const py::tuple pa = point_arrays(out.on_a), pb = point_arrays(out.on_b);
+        return py::make_tuple(pa[0], pa[1], pb[0], pb[1]);
+      },
+      "Degraded samples (face_a, bary_a, face_b, bary_b) of a point map: draw, keep, permute, displace.");
   m.def("read_dense_matrix", &read_dense_matrix);
   m.def(
       "soft_map",
       [](const Surface& a, const Surface& b, const VectorXi& rows, const VectorXi& cols, const Eigen::VectorXd& values,
-         Index n_rows, Index n_cols, bool transposed, double smoothness) {
+         Index n_rows, Index n_cols, bool transposed, std::optional<double> smoothness) {
         if (rows.size() != cols.size() || rows.size() != values.size())
           throw InputError("soft map: rows, cols and values differ in length");
         std::vector<Eigen::Triplet<double>> triplets;
@@ -243,7 +274,7 @@ PYBIND11_MODULE(_homap, m) {
       keep_surfaces, keep_b);
   m.def(
       "soft_map_file",
-      [](const Surface& a, const Surface& b, const std::string& path, bool transposed, double smoothness) {
+      [](const Surface& a, const Surface& b, const std::string& path, bool transposed, std::optional<double> smoothness) {
         SoftMapOptions options;
         options.transposed = transposed;
         options.transport = transport_options(smoothness);
@@ -253,7 +284,7 @@ PYBIND11_MODULE(_homap, m) {
   m.def(
       "projection_map",
       [](const Surface& a, const Surface& b, std::optional<std::vector<std::string>> landmark_files,
-         std::optional<std::pair<VectorXi, VectorXi>> landmark_vertices, bool with_scale, double smoothness) {
+         std::optional<std::pair<VectorXi, VectorXi>> landmark_vertices, bool with_scale, std::optional<double> smoothness) {
         ProjectionOptions options;
         options.with_scale = with_scale;
         options.transport = transport_options(smoothness);

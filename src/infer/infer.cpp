@@ -6,6 +6,7 @@
 
 #include "homap/error.h"
 #include "homap/operators.h"
+#include "infer/problem.h"
 
 namespace homap {
 namespace {
@@ -46,6 +47,39 @@ nlohmann::json basis_json(const Surface& s, const HomologyBasis& basis) {
 
 }  // namespace
 
+namespace infer_detail {
+
+MatchingProblem matching_problem(const PreparedPair& prepared, const Surface& b, const Eigen::MatrixXd& Y,
+                                 Objective objective, FormMetric metric, double* residual_constant,
+                                 Eigen::MatrixXd* period_matrix) {
+  const Index n = 2 * prepared.genus;
+  MatchingProblem problem;
+  problem.omega_a = prepared.basis_a.intersection_form;
+  problem.omega_b = prepared.basis_b.intersection_form;
+  double residual = 0;
+  if (objective == Objective::Integral) {
+    problem.gram = Eigen::MatrixXd::Identity(n, n);
+    problem.target = loop_integrals(b, prepared.basis_b.loops, Y);
+  } else {
+    const Eigen::VectorXd w = form_weights(b, metric);
+    const Eigen::MatrixXd& BB = prepared.harmonic_b.forms;
+    const Eigen::MatrixXd WBB = w.asDiagonal() * BB;
+    problem.gram = BB.transpose() * WBB;
+    problem.gram = 0.5 * (problem.gram + problem.gram.transpose()).eval();
+    const Eigen::LLT<Eigen::MatrixXd> llt(problem.gram);
+    if (llt.info() != Eigen::Success)
+      throw NumericalError("the Gram matrix of B's harmonic basis is not positive definite");
+    problem.target = llt.solve(WBB.transpose() * Y);
+    const double y_norm = (Y.array().square().colwise() * w.array()).sum();
+    residual = std::max(0.0, y_norm - (problem.target.transpose() * problem.gram * problem.target).trace());
+  }
+  if (residual_constant) *residual_constant = residual;
+  if (period_matrix) *period_matrix = loop_integrals(b, prepared.basis_b.loops, Y);
+  return problem;
+}
+
+}  // namespace infer_detail
+
 Objective parse_objective(const std::string& name) {
   if (name == "alignment") return Objective::Alignment;
   if (name == "integral") return Objective::Integral;
@@ -61,7 +95,7 @@ FormMetric parse_form_metric(const std::string& name) {
 std::string to_string(Objective objective) { return objective == Objective::Alignment ? "alignment" : "integral"; }
 std::string to_string(FormMetric metric) { return metric == FormMetric::EdgeSum ? "edges" : "hodge"; }
 
-InferResult infer_homology_map(const Surface& a, const Surface& b, const InputMap& map, const InferOptions& options) {
+PreparedPair prepare_pair(const Surface& a, const Surface& b, const InferOptions& options) {
   if (a.genus() != b.genus())
     throw InputError("genus mismatch: A (" + a.source() + ") has genus " + std::to_string(a.genus()) + ", B (" +
                      b.source() + ") has genus " + std::to_string(b.genus()) +
@@ -71,26 +105,50 @@ InferResult infer_homology_map(const Surface& a, const Surface& b, const InputMa
   const auto report = [&](const std::string& stage, double s) {
     if (options.on_stage) options.on_stage(stage, s);
   };
+  PreparedPair p;
+  p.genus = a.genus();
+  auto t0 = Clock::now();
+  p.basis_a = make_basis(a, options.loops_a, options.basis_a);
+  p.basis_b = make_basis(b, options.loops_b, options.basis_b);
+  p.basis_seconds = seconds_since(t0);
+  report("basis", p.basis_seconds);
+
+  t0 = Clock::now();
+  p.harmonic_a = harmonic_basis(a, p.basis_a);
+  p.harmonic_b = harmonic_basis(b, p.basis_b);
+  p.potentials_a = periodic_potentials(a, p.harmonic_a.forms);
+  p.harmonic_seconds = seconds_since(t0);
+  report("harmonic", p.harmonic_seconds);
+  return p;
+}
+
+InferResult infer_homology_map(const Surface& a, const Surface& b, const InputMap& map, const InferOptions& options) {
+  const auto t_start = Clock::now();
+  const PreparedPair prepared = prepare_pair(a, b, options);
+  InferResult r = infer_homology_map(a, b, prepared, map, options);
+  r.timings.total = seconds_since(t_start);
+  return r;
+}
+
+InferResult infer_homology_map(const Surface& a, const Surface& b, const PreparedPair& prepared,
+                               const InputMap& map, const InferOptions& options) {
+  const auto report = [&](const std::string& stage, double s) {
+    if (options.on_stage) options.on_stage(stage, s);
+  };
   InferResult r;
-  r.genus = a.genus();
+  r.genus = prepared.genus;
   r.objective = options.objective;
   r.metric = options.metric;
   const auto t_start = Clock::now();
+  r.basis_a = prepared.basis_a;
+  r.basis_b = prepared.basis_b;
+  r.harmonic_a = prepared.harmonic_a;
+  r.harmonic_b = prepared.harmonic_b;
+  r.timings.basis = prepared.basis_seconds;
+  r.timings.harmonic = prepared.harmonic_seconds;
 
   auto t0 = Clock::now();
-  r.basis_a = make_basis(a, options.loops_a, options.basis_a);
-  r.basis_b = make_basis(b, options.loops_b, options.basis_b);
-  r.timings.basis = seconds_since(t0);
-  report("basis", r.timings.basis);
-
-  t0 = Clock::now();
-  r.harmonic_a = harmonic_basis(a, r.basis_a);
-  r.harmonic_b = harmonic_basis(b, r.basis_b);
-  r.timings.harmonic = seconds_since(t0);
-  report("harmonic", r.timings.harmonic);
-
-  t0 = Clock::now();
-  r.potentials_a = periodic_potentials(a, r.harmonic_a.forms);
+  r.potentials_a = prepared.potentials_a;
   r.potentials_b = map.transport(r.potentials_a, r.map_stats);
   r.transported_forms = decode_forms(b, r.potentials_b);
   r.period_matrix = loop_integrals(b, r.basis_b.loops, r.transported_forms);
@@ -98,33 +156,17 @@ InferResult infer_homology_map(const Surface& a, const Surface& b, const InputMa
   report("transport", r.timings.transport);
 
   t0 = Clock::now();
-  const Index n = 2 * r.genus;
-  r.problem.omega_a = r.basis_a.intersection_form;
-  r.problem.omega_b = r.basis_b.intersection_form;
-  if (options.objective == Objective::Integral) {
-    r.problem.gram = Eigen::MatrixXd::Identity(n, n);
-    r.problem.target = r.period_matrix;
-    r.residual_constant = 0;
-  } else {
-    // ‖B_B M̄ − Y‖²_W = Σ_j (m_j − c_j)ᵀ G (m_j − c_j) + const with G = B_Bᵀ W B_B, C = G⁻¹ B_Bᵀ W Y.
-    const Eigen::VectorXd w = form_weights(b, options.metric);
-    const Eigen::MatrixXd& BB = r.harmonic_b.forms;
-    const Eigen::MatrixXd& Y = r.transported_forms;
-    const Eigen::MatrixXd WBB = w.asDiagonal() * BB;
-    r.problem.gram = BB.transpose() * WBB;
-    r.problem.gram = 0.5 * (r.problem.gram + r.problem.gram.transpose()).eval();
-    const Eigen::LLT<Eigen::MatrixXd> llt(r.problem.gram);
-    if (llt.info() != Eigen::Success)
-      throw NumericalError("the Gram matrix of B's harmonic basis is not positive definite");
-    r.problem.target = llt.solve(WBB.transpose() * Y);
-    const double y_norm = (Y.array().square().colwise() * w.array()).sum();
-    r.residual_constant = std::max(0.0, y_norm - (r.problem.target.transpose() * r.problem.gram *
-                                                  r.problem.target).trace());
-  }
+  r.problem = infer_detail::matching_problem(prepared, b, r.transported_forms, options.objective, options.metric,
+                                             &r.residual_constant);
   r.matching = solve_symplectic_matching(r.problem, options.matching);
   r.timings.solve = seconds_since(t0);
   report("solve", r.timings.solve);
-  r.timings.total = seconds_since(t_start);
+
+  t0 = Clock::now();
+  r.confidence = assess_confidence(a, b, prepared, map, r, options);
+  r.timings.confidence = seconds_since(t0);
+  if (r.confidence.resamples > 0) report("confidence", r.timings.confidence);
+  r.timings.total = r.timings.basis + r.timings.harmonic + seconds_since(t_start);
   return r;
 }
 
@@ -150,6 +192,18 @@ std::string result_json(const InferResult& r, const Surface& a, const Surface& b
     j["runner_up"] = nullptr;
   j["runner_up_lower_bound"] = r.matching.runner_up_objective;
   j["uninformative_columns"] = r.matching.uninformative_columns;
+  {
+    nlohmann::json columns = nlohmann::json::array();
+    for (const ColumnConfidence& c : r.confidence.columns)
+      columns.push_back({{"agreement", c.agreement}, {"fit", c.fit}, {"determined", c.determined}});
+    j["confidence"] = {{"determined", r.confidence.determined},
+                       {"margin", r.confidence.margin},
+                       {"resamples", r.confidence.resamples},
+                       {"target_spread", r.confidence.target_spread},
+                       {"evidence", r.confidence.evidence},
+                       {"columns", columns},
+                       {"warnings", r.confidence.warnings}};
+  }
   j["settings"] = {{"objective", to_string(r.objective)}, {"metric", to_string(r.metric)}};
   j["solver"] = {{"nodes", r.matching.nodes},
                  {"seconds", r.matching.seconds},
@@ -158,7 +212,9 @@ std::string result_json(const InferResult& r, const Surface& a, const Surface& b
               {"samples", r.map_stats.samples},
               {"clamped", r.map_stats.clamped},
               {"filled", r.map_stats.filled},
-              {"near_zero", r.map_stats.near_zero}};
+              {"near_zero", r.map_stats.near_zero},
+              {"smoothness", r.map_stats.smoothness},
+              {"inlier_share", r.map_stats.inlier_share}};
   j["harmonic_residuals"] = {
       {"a", {{"closedness", r.harmonic_a.closedness_residual},
              {"coclosedness", r.harmonic_a.coclosedness_residual},
@@ -168,7 +224,8 @@ std::string result_json(const InferResult& r, const Surface& a, const Surface& b
              {"duality", r.harmonic_b.duality_residual}}}};
   j["timings"] = {{"load", r.timings.load},           {"basis", r.timings.basis},
                   {"harmonic", r.timings.harmonic},   {"transport", r.timings.transport},
-                  {"solve", r.timings.solve},         {"total", r.timings.total}};
+                  {"solve", r.timings.solve},         {"confidence", r.timings.confidence},
+                  {"total", r.timings.total}};
   return j.dump(1) + "\n";
 }
 

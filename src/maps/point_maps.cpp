@@ -264,6 +264,19 @@ SampleCorrespondences read_samples(const std::string& path, const Surface& a, co
   return samples;
 }
 
+void write_samples(const std::string& path, const Correspondences& pairs) {
+  if (pairs.on_a.size() != pairs.on_b.size())
+    throw InputError(path + ": " + std::to_string(pairs.on_a.size()) + " points on A but " +
+                     std::to_string(pairs.on_b.size()) + " on B");
+  write_atomically(path, [&](std::ostream& out) {
+    out << "# fa ua va fb ub vb\n" << std::setprecision(17);
+    for (size_t i = 0; i < pairs.on_a.size(); ++i) {
+      const SurfacePoint &p = pairs.on_a[i], &q = pairs.on_b[i];
+      out << p.face << ' ' << p.u << ' ' << p.v << ' ' << q.face << ' ' << q.u << ' ' << q.v << '\n';
+    }
+  });
+}
+
 std::unique_ptr<InputMap> samples_map(const Surface& a, const Surface& b, const std::string& path,
                                       const TransportOptions& options) {
   SampleCorrespondences samples = read_samples(path, a, b);

@@ -1,7 +1,9 @@
 // The least-squares transport of point correspondences (Sec. 5.5), the harmonic fill of operator maps, and
 // transport_forms.
 #include "maps/transport.h"
+#include "maps/weighted_fit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -133,32 +135,64 @@ class CorrespondenceMap final : public InputMap {
     if (pairs.on_a.size() != pairs.on_b.size())
       throw InputError(stats_.kind + " map: " + std::to_string(pairs.on_a.size()) + " points on A but " +
                        std::to_string(pairs.on_b.size()) + " on B");
+    if (!options.automatic_smoothness && !(options.smoothness_weight > 0 && std::isfinite(options.smoothness_weight)))
+      throw InputError("smoothness weight must be positive and finite, got " +
+                       std::to_string(options.smoothness_weight));
     P_a_ = evaluation_matrix(a, pairs.on_a, "A");
-    const SparseMatrix P_b = evaluation_matrix(b, pairs.on_b, "B");
-    P_bt_ = P_b.transpose();
-    // Normal equations of min |P_b z − P_a z_a|² + w zᴴ L M̃⁻¹ L z; SPD since P_b sees the constants.
-    const SparseMatrix K = SparseMatrix(P_bt_ * P_b) + smoothness_term(b, options.smoothness_weight);
-    solver_ = std::make_unique<PositiveDefiniteSolver>(K);
+    weights_ = Eigen::VectorXd::Ones(Index(pairs.on_a.size()));
+    if (options.consensus_weights) {
+      const ConsensusWeights c = consensus_weights(a, b, pairs);
+      weights_ = Eigen::Map<const Eigen::VectorXd>(c.weights.data(), Index(c.weights.size()));
+      stats_.inlier_share = c.inlier_share;
+    }
+    fits_ = std::make_unique<WeightedFit>(evaluation_matrix(b, pairs.on_b, "B"), smoothness_term(b, 1.0));
+    stats_.smoothness = options.smoothness_weight;
   }
 
   Eigen::MatrixXcd transport(const Eigen::MatrixXcd& fields_on_a, TransportStats& stats) const override {
     check_fields(n_a_, fields_on_a, stats_.kind);
     stats = stats_;
-    const Eigen::MatrixXcd rhs = P_bt_ * (P_a_ * fields_on_a);
-    Eigen::MatrixXcd z = solve_complex(*solver_, rhs);
+    const Eigen::MatrixXcd data = P_a_ * fields_on_a;
+    if (options_.automatic_smoothness) stats.smoothness = cross_validated_smoothness(*fits_, weights_, data).weight;
+    Eigen::MatrixXcd z = fits_->fit(weights_, stats.smoothness, data);
     stats.near_zero = normalize_to_unit(z, options_.near_zero_modulus);
     return z;
   }
 
   const Correspondences* correspondences() const override { return &pairs_; }
 
+  std::vector<Eigen::MatrixXcd> resampled_transports(const Eigen::MatrixXcd& fields_on_a, double smoothness,
+                                                     int count, double share, std::uint64_t seed) const override {
+    check_fields(n_a_, fields_on_a, stats_.kind);
+    const Eigen::MatrixXcd data = P_a_ * fields_on_a;
+    const Index n = Index(pairs_.on_a.size());
+    std::vector<Eigen::MatrixXcd> out;
+    std::uint64_t state = seed;
+    for (int k = 0; k < count; ++k) {
+      // Each correspondence is kept with probability `share` (SplitMix64): the subset keeps the matrices' pattern.
+      Eigen::VectorXd c = weights_;
+      for (Index i = 0; i < n; ++i) {
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        if (double((z ^ (z >> 31)) >> 11) * 0x1.0p-53 >= share) c[i] = 0;
+      }
+      if (c.maxCoeff() <= 0) continue;
+      Eigen::MatrixXcd z = fits_->fit(c, smoothness, data);
+      normalize_to_unit(z, options_.near_zero_modulus);
+      out.push_back(std::move(z));
+    }
+    return out;
+  }
+
  private:
   Index n_a_;
   TransportOptions options_;
   Correspondences pairs_;
   TransportStats stats_;
-  SparseMatrix P_a_, P_bt_;
-  std::unique_ptr<PositiveDefiniteSolver> solver_;
+  SparseMatrix P_a_;
+  Eigen::VectorXd weights_;  // consensus weights c_i
+  std::unique_ptr<WeightedFit> fits_;
 };
 
 }  // namespace

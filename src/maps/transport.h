@@ -28,6 +28,30 @@ Index normalize_to_unit(Eigen::MatrixXcd& z, double eps);
 void fill_harmonically(const SparseMatrix& smoothness, Eigen::MatrixXcd& z, const std::vector<char>& bad,
                        const TransportOptions& options, TransportStats& stats);
 
+/// Per-correspondence weights from neighbourhood consensus (consensus.cpp): the posterior probability that a
+/// correspondence is consistent with its neighbours (two-binomial mixture of shared k-nearest-neighbour counts,
+/// fitted by EM), floored at kConsensusFloor. All 1 below kMinConsensusSamples correspondences.
+struct ConsensusWeights {
+  std::vector<double> weights;
+  double inlier_share = 1;  ///< fitted share of consistent correspondences
+};
+constexpr int kConsensusNeighbours = 16;
+constexpr Index kMinConsensusSamples = 4 * kConsensusNeighbours;
+constexpr double kConsensusFloor = 1e-3;
+ConsensusWeights consensus_weights(const Surface& a, const Surface& b, const Correspondences& pairs);
+
+class WeightedFit;
+/// The weight w of kSmoothnessGrid whose fits (with the fold's weights c set to 0) best predict the held-out
+/// values d_i: 3 folds, score = c-weighted mean of Re(conj(ẑ_i / |ẑ_i|) d_i), the grid climbed from its middle
+/// toward higher scores. data = d (one row per correspondence).
+struct SmoothnessChoice {
+  double weight = 1e-3;
+  double score = 0;
+  int evaluated = 0;  ///< grid weights scored
+};
+SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen::VectorXd& weights,
+                                            const Eigen::MatrixXcd& data);
+
 /// InputError unless the fields have one row per vertex of A.
 void check_fields(Index vertices_of_a, const Eigen::MatrixXcd& fields_on_a, const std::string& kind);
 

@@ -129,8 +129,6 @@ PositiveDefiniteSolver::PositiveDefiniteSolver(const SparseMatrix& A) : impl_(st
                          std::to_string(A.cols()) + ", not square");
   impl_->n = Index(A.rows());
   if (impl_->n == 0) return;
-  for (Index k = 0; k < A.nonZeros(); ++k)
-    if (!std::isfinite(A.valuePtr()[k])) throw NumericalError("PositiveDefiniteSolver: matrix has non-finite entries");
   cholmod_common& common = impl_->llt.cholmod();
   common.print = 0;  // failures surface as NumericalError, not as CHOLMOD's stderr warnings
   // One fill-reducing ordering instead of CHOLMOD's default "AMD, then METIS if AMD looks poor": AMD is by far the
@@ -147,6 +145,18 @@ PositiveDefiniteSolver::PositiveDefiniteSolver(const SparseMatrix& A) : impl_(st
   if (common.status < CHOLMOD_OK)
     throw NumericalError("PositiveDefiniteSolver: CHOLMOD analysis failed (status " + std::to_string(common.status) +
                          (common.status == CHOLMOD_OUT_OF_MEMORY ? ", out of memory" : "") + ")");
+  refactorize(A);
+}
+
+void PositiveDefiniteSolver::refactorize(const SparseMatrix& A) {
+  if (A.rows() != impl_->n || A.cols() != impl_->n)
+    throw NumericalError("PositiveDefiniteSolver::refactorize: matrix is " + std::to_string(A.rows()) + " x " +
+                         std::to_string(A.cols()) + ", expected " + std::to_string(impl_->n) + " x " +
+                         std::to_string(impl_->n));
+  if (impl_->n == 0) return;
+  for (Index k = 0; k < A.nonZeros(); ++k)
+    if (!std::isfinite(A.valuePtr()[k])) throw NumericalError("PositiveDefiniteSolver: matrix has non-finite entries");
+  cholmod_common& common = impl_->llt.cholmod();
   impl_->llt.factorize(A);
   if (common.status < CHOLMOD_OK)
     throw NumericalError("PositiveDefiniteSolver: CHOLMOD factorization failed (status " +
