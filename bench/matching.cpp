@@ -13,6 +13,7 @@
 
 #include "cell_args.h"
 #include "homap/matching.h"
+#include "homap/testing.h"
 
 namespace {
 

@@ -17,8 +17,9 @@
 
 #include "cell_args.h"
 #include "homap/matching.h"
+#include "homap/testing.h"
 #include "matching/lattice.h"
-#include "matching/projection.h"
+#include "matching/symplectic_projection.h"
 
 namespace {
 using homap::matching_detail::i64;

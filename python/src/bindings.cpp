@@ -21,6 +21,7 @@
 #include "homap/matching.h"
 #include "homap/operators.h"
 #include "homap/paths.h"
+#include "homap/testing.h"
 
 namespace py = pybind11;
 using namespace homap;

@@ -1,4 +1,4 @@
-// Synthetic planted instances (tests, benchmarks, Python users who want to try the solver).
+// Synthetic planted instances (homap/testing.h: tests, benchmarks, Python users who want to try the solver).
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <algorithm>
@@ -7,6 +7,7 @@
 
 #include "homap/error.h"
 #include "homap/matching.h"
+#include "homap/testing.h"
 #include "matching/lattice.h"
 
 namespace homap {

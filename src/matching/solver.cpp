@@ -27,7 +27,7 @@
 #include "homap/matching.h"
 #include "matching/assignment.h"
 #include "matching/lattice.h"
-#include "matching/projection.h"
+#include "matching/symplectic_projection.h"
 #include "matching/solver.h"
 
 namespace homap::matching_detail {
@@ -406,7 +406,7 @@ class Solver {
   }
 
   /// On a hard instance (root gap > s, or the first dive out of effort), first searches the target moved onto
-  /// the real symplectic group (projection.h) with a share of the time and effort, and takes every matrix that
+  /// the real symplectic group (symplectic_projection.h) with a share of the time and effort, and takes every matrix that
   /// search accepted as an incumbent (objective on C). The projected target drops the normal part of the
   /// noise, so its optimum is found with far less search and is, up to second order, near-optimal for C too.
   void search_projected_target(const MatrixXl& start) {

@@ -15,6 +15,7 @@
 
 #include "homap/error.h"
 #include "homap/matching.h"
+#include "homap/testing.h"
 #include "matching/assignment.h"
 #include "matching/lattice.h"
 

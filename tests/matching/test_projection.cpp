@@ -12,7 +12,8 @@
 #include <vector>
 
 #include "homap/matching.h"
-#include "matching/projection.h"
+#include "homap/testing.h"
+#include "matching/symplectic_projection.h"
 
 namespace homap {
 namespace {

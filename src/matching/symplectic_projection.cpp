@@ -1,7 +1,7 @@
 // Gauss–Newton SQP onto {S : Sᵀ K S = T}. With Y = Kᵀ S the linearized constraint Sᵀ K D + Dᵀ K S = −F
 // (F = Sᵀ K S − T) is W − Wᵀ = −F for W = Yᵀ D, so D = Y⁻ᵀ (X − F/2) with X symmetric and free; the
 // X minimizing ‖S + D − C‖²_G solves P X + X P = Q with P = Aᵀ G A, A = Y⁻ᵀ.
-#include "matching/projection.h"
+#include "matching/symplectic_projection.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
