@@ -8,8 +8,8 @@ namespace homap {
 
 std::vector<std::vector<Index>> read_vertex_loops(const std::string& path) {
   using namespace io_detail;
-  const std::string text = read_file_contents(path);
-  LineCursor lines(text);
+  const std::string contents = read_file_contents(path);
+  LineCursor lines(skip_byte_order_mark(contents));
   std::string_view line, token;
   std::vector<std::vector<Index>> loops;
   while (lines.next(line)) {

@@ -15,15 +15,12 @@ namespace homap {
 namespace io_detail {
 
 std::string read_file_contents(const std::string& path) {
+  const std::uintmax_t size = check_input_file(path);
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (!file) throw InputError("cannot open " + path + ": " + std::strerror(errno));
   std::string data;
+  data.reserve(size_t(size));
   char buffer[1 << 16];
-  if (std::fseek(file, 0, SEEK_END) == 0) {
-    const long size = std::ftell(file);
-    if (size > 0) data.reserve(size_t(size));
-    std::rewind(file);
-  }
   size_t got;
   while ((got = std::fread(buffer, 1, sizeof buffer, file)) > 0) data.append(buffer, got);
   const bool failed = std::ferror(file);
@@ -185,10 +182,12 @@ MeshArrays read_off(const std::string& path, std::string_view text) {
   const long long nv = counts[0], nf = counts[1];
   if (nv == 0 && nf == 0) empty_file(path);
   if (nv > (1LL << 30) || nf > (1LL << 30)) fail(path, lines.line_number(), "vertex or face count too large");
-
+  // Reserved within what the file can hold (a vertex line takes at least 6 bytes, a face line 8), so a huge
+  // declared count in a small file ends in "truncated file", not in a huge allocation.
+  const size_t bound = (text.size() - lines.position()) / 2;
   Builder b;
-  b.xyz.reserve(size_t(3 * nv));
-  b.tris.reserve(size_t(3 * nf));
+  b.xyz.reserve(std::min(size_t(3 * nv), bound));
+  b.tris.reserve(std::min(size_t(3 * nf), bound));
   for (long long v = 0; v < nv; ++v) {
     if (!next_content_line(line))
       fail(path, lines.line_number(),
@@ -418,6 +417,9 @@ MeshArrays read_ply(const std::string& path, std::string_view text) {
   // Host is little endian on every supported platform; big-endian files need byte swaps.
   static_assert(std::endian::native == std::endian::little, "PLY byte order assumes a little-endian host");
 
+  // Reserved within what the body can hold (a value takes at least one byte), so a huge declared count in a
+  // small file ends in "truncated file", not in a huge allocation.
+  const size_t bound = text.size() - lines.position();
   Builder b;
   b.record_lines = format == 0;
   PlyBody body(path, text, lines.position(), lines.line_number(), format);
@@ -426,6 +428,8 @@ MeshArrays read_ply(const std::string& path, std::string_view text) {
   std::vector<Index> poly;
   for (const PlyElement& e : elements) {
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
+    if ((is_vertex || is_face) && e.count > (1LL << 31) - 1)
+      fail(path, e.header_line, "element " + e.name + " " + std::to_string(e.count) + ": more than 2^31 - 1");
     int xyz_slot[3] = {-1, -1, -1}, index_list = -1;
     for (size_t i = 0; i < e.properties.size(); ++i) {
       const PlyProperty& p = e.properties[i];
@@ -438,15 +442,15 @@ MeshArrays read_ply(const std::string& path, std::string_view text) {
       if (xyz_slot[0] < 0 || xyz_slot[1] < 0 || xyz_slot[2] < 0)
         fail(path, e.header_line, "the vertex element lacks an x, y or z property");
       have_vertices = true;
-      b.xyz.reserve(size_t(3 * e.count));
+      b.xyz.reserve(std::min(size_t(3 * e.count), bound));
     }
     if (is_face) {
       if (index_list < 0) fail(path, e.header_line, "the face element lacks a vertex_indices list property");
       if (!have_vertices) fail(path, e.header_line, "the face element precedes the vertex element");
       num_faces = e.count;
-      b.tris.reserve(size_t(3 * e.count));
+      b.tris.reserve(std::min(size_t(3 * e.count), bound));
     }
-    for (long long item = 0; item < e.count; ++item) {
+    for (long long item = 0; item < e.count && !e.properties.empty(); ++item) {
       body.begin_item(e, item);
       double p[3] = {0, 0, 0};
       for (size_t i = 0; i < e.properties.size(); ++i) {
@@ -492,7 +496,8 @@ MeshArrays read_mesh_arrays(const std::string& path) {
   const std::string ext = lowercase_extension(path);
   if (ext != ".obj" && ext != ".off" && ext != ".ply")
     throw InputError(path + ": unknown mesh format '" + ext + "' (expected .obj, .off or .ply)");
-  const std::string text = read_file_contents(path);
+  const std::string contents = read_file_contents(path);
+  const std::string_view text = skip_byte_order_mark(contents);
   if (ext == ".obj") return read_obj(path, text);
   if (ext == ".off") return read_off(path, text);
   return read_ply(path, text);

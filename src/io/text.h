@@ -21,6 +21,11 @@ std::string read_file_contents(const std::string& path);
   throw InputError(file + ":" + std::to_string(line) + ": " + what);
 }
 
+/// Text after a UTF-8 byte order mark (which would otherwise glue itself to the first token).
+inline std::string_view skip_byte_order_mark(std::string_view text) {
+  return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
+
 inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
 /// Iterates the lines of a buffer, counting them from 1; strips a trailing '\r'.

@@ -1,13 +1,7 @@
 // Atomic writers for OBJ, OFF and PLY.
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <ostream>
 #include <vector>
 
@@ -90,31 +84,6 @@ void write_binary_ply(std::ostream& os, const MatrixX3d& V, const MatrixX3i& F) 
 }
 
 }  // namespace
-
-void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
-  std::string temp = path + ".tmp-XXXXXX";
-  const int fd = mkstemp(temp.data());
-  if (fd < 0) throw InputError("cannot write " + path + ": " + std::strerror(errno));
-  // mkstemp creates 0600; give the result the usual permissions for a new file.
-  const mode_t mask = umask(0);
-  umask(mask);
-  fchmod(fd, 0666 & ~mask);
-  close(fd);
-  try {
-    {
-      std::ofstream os(temp, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
-      if (!os) throw InputError("cannot write " + path + ": cannot open a temporary file next to it");
-      write(os);
-      os.flush();
-      if (!os) throw InputError("cannot write " + path + ": write failed (disk full?)");
-    }
-    if (std::rename(temp.c_str(), path.c_str()) != 0)
-      throw InputError("cannot write " + path + ": " + std::strerror(errno));
-  } catch (...) {
-    std::remove(temp.c_str());
-    throw;
-  }
-}
 
 void write_mesh(const std::string& path, const MatrixX3d& V, const MatrixX3i& F, bool binary_ply) {
   const std::string ext = lowercase_extension(path);

@@ -9,7 +9,9 @@
 #include <numeric>
 #include <regex>
 
+#include "common/numbers.h"
 #include "homap/error.h"
+#include "homap/io.h"
 #include "homap/maps.h"
 #include "maps/text.h"
 #include "maps/transport.h"
@@ -28,6 +30,7 @@ bool has_extension(const std::string& path, const std::string& ext) {
 }  // namespace
 
 Eigen::MatrixXd read_npy(const std::string& path) {
+  const std::uintmax_t file_size = check_input_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   char magic[8];
@@ -60,12 +63,20 @@ Eigen::MatrixXd read_npy(const std::string& path) {
   std::vector<long long> shape;
   const std::string dims = m[1];
   const std::regex number(R"(\d+)");
-  for (std::sregex_iterator it(dims.begin(), dims.end(), number), end; it != end; ++it)
-    shape.push_back(std::stoll(it->str()));
+  for (std::sregex_iterator it(dims.begin(), dims.end(), number), end; it != end; ++it) {
+    long long extent = 0;
+    if (!common::parse_integer(it->str(), extent) || extent > (1ll << 31))
+      throw InputError(path + ": .npy shape (" + dims + ") has an extent beyond 2^31");
+    shape.push_back(extent);
+  }
   if (shape.size() > 2) throw InputError(path + ": .npy array has " + std::to_string(shape.size()) + " dimensions, need 1 or 2");
   const long long rows = shape.empty() ? 1 : shape[0], cols = shape.size() == 2 ? shape[1] : 1;
-  if (rows > (1ll << 31) || cols > (1ll << 31) || rows * cols > (1ll << 34))
-    throw InputError(path + ": .npy array is too large (" + shape_string(rows, cols) + ")");
+  // Checked before allocating: the declared values must be in the file.
+  const std::uintmax_t data_bytes = file_size - std::min<std::uintmax_t>(file_size, 8 + width + header_size);
+  if ((long double)rows * (long double)cols * item > (long double)data_bytes)
+    throw InputError(path + ": .npy header declares " + shape_string(rows, cols) + " values of " +
+                     std::to_string(item) + " bytes, but the file holds only " + std::to_string(data_bytes) +
+                     " bytes of data");
 
   std::vector<char> data(size_t(rows * cols) * item);
   if (!in.read(data.data(), std::streamsize(data.size())))
@@ -182,6 +193,7 @@ class FunctionalMap final : public InputMap {
                        ", but must be k_B x k_A = " + shape_string(basis_b_.cols(), basis_a.cols()));
     if (!C_.allFinite() || !basis_a.allFinite() || !basis_b_.allFinite())
       throw InputError("functional map: non-finite entries in C or the bases");
+    if (C_.isZero(0)) throw InputError("functional map: C is all zero (it maps every function to 0)");
     // Φ_Aᵀ M_A: the M_A-orthogonal projection onto A's basis.
     analysis_a_ = basis_a.transpose() * lumped_mass(a).asDiagonal();
     smoothness_ = maps_detail::smoothness_term(b, options.transport.smoothness_weight);
@@ -230,6 +242,7 @@ std::unique_ptr<InputMap> functional_map(const Surface& a, const Surface& b, con
   if (C.rows() != C.cols())
     throw InputError(c_path + ": C is " + shape_string(C.rows(), C.cols()) +
                      "; computed eigenbases need a square C (give both bases for k_B != k_A)");
+  if (C.isZero(0)) throw InputError(c_path + ": C is all zero (it maps every function to 0)");
   const Index k = Index(C.rows());
   Eigen::MatrixXd basis_a = laplacian_eigenbasis(a, k), basis_b = laplacian_eigenbasis(b, k);
   return make_functional_map(a, b, std::move(C), std::move(basis_a), std::move(basis_b), options);

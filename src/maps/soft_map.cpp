@@ -6,18 +6,25 @@
 #include <sstream>
 
 #include "homap/error.h"
+#include "homap/io.h"
 #include "homap/maps.h"
 #include "maps/text.h"
 #include "maps/transport.h"
 
 namespace homap {
 
-SparseMatrix read_matrix_market(const std::string& path, bool nonnegative) {
+namespace {
+
+/// The reader; expected_rows/cols >= 0 (a soft map's |V_B| x |V_A|) are checked before anything is allocated.
+SparseMatrix read_matrix_market(const std::string& path, bool nonnegative, long long expected_rows,
+                                long long expected_cols, bool transposed) {
+  const std::uintmax_t file_size = check_input_file(path);
   std::string banner;
   {
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open file");
     std::getline(in, banner);
+    if (banner.rfind("\xEF\xBB\xBF", 0) == 0) banner.erase(0, 3);  // UTF-8 byte order mark
   }
   std::string lower = banner;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -43,10 +50,19 @@ SparseMatrix read_matrix_market(const std::string& path, bool nonnegative) {
   if (rows < 1 || cols < 1 || entries < 0 || rows > (1ll << 30) || cols > (1ll << 30))
     lines.fail("invalid matrix size " + std::to_string(rows) + " x " + std::to_string(cols) + " with " +
                std::to_string(entries) + " entries");
+  if (expected_rows >= 0 && (rows != (transposed ? expected_cols : expected_rows) ||
+                             cols != (transposed ? expected_rows : expected_cols)))
+    lines.fail("matrix is " + std::to_string(rows) + " x " + std::to_string(cols) + ", but a soft map must be " +
+               (transposed ? "|V_A| x |V_B| = " + std::to_string(expected_cols) + " x " +
+                                 std::to_string(expected_rows) + " (--softmap-transposed)"
+                           : "|V_B| x |V_A| = " + std::to_string(expected_rows) + " x " +
+                                 std::to_string(expected_cols)));
   if (symmetric && rows != cols) lines.fail("a symmetric matrix must be square");
   if (entries > rows * cols) lines.fail("more entries than the matrix has cells");
   std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(size_t(std::min<long long>(entries, 1ll << 26)) * (symmetric ? 2 : 1));
+  // Within what the file can hold (an entry line takes at least 4 bytes): a huge declared count in a small
+  // file ends in "has N entries, but the size line declares ...", not in a huge allocation.
+  triplets.reserve(size_t(std::min<long long>(entries, (long long)(file_size / 4) + 1)) * (symmetric ? 2 : 1));
   long long read = 0;
   while (lines.next(t)) {
     if (read == entries) lines.fail("more than the " + std::to_string(entries) + " entries the size line declares");
@@ -65,6 +81,12 @@ SparseMatrix read_matrix_market(const std::string& path, bool nonnegative) {
   SparseMatrix W{Index(rows), Index(cols)};
   W.setFromTriplets(triplets.begin(), triplets.end());  // duplicates are summed, as Matrix Market readers do
   return W;
+}
+
+}  // namespace
+
+SparseMatrix read_matrix_market(const std::string& path, bool nonnegative) {
+  return read_matrix_market(path, nonnegative, -1, -1, false);
 }
 
 namespace {
@@ -89,14 +111,18 @@ class SoftMap final : public InputMap {
       }
     empty_.assign(size_t(W.rows()), 0);
     Index samples = 0;
-    Eigen::VectorXd scale(W.rows());
     for (Index r = 0; r < Index(W.rows()); ++r) {
       empty_[size_t(r)] = !(row_sum[r] > 0);
       samples += !empty_[size_t(r)];
-      scale[r] = row_sum[r] > 0 ? 1 / row_sum[r] : 0;
     }
     if (samples == 0) throw InputError(name + ": empty map (every row is zero)");
-    W_ = scale.asDiagonal() * W;
+    for (Index r = 0; r < Index(W.rows()); ++r)
+      if (!std::isfinite(row_sum[r]))
+        throw InputError(name + ": the weights of row " + std::to_string(r) + " sum to more than a double holds");
+    // Divided, not multiplied by 1 / sum: the reciprocal of a subnormal sum (weights ~1e-320) overflows.
+    W_ = W;
+    for (Index k = 0; k < W_.outerSize(); ++k)
+      for (SparseMatrix::InnerIterator it(W_, k); it; ++it) it.valueRef() /= row_sum[it.row()];
     stats_.kind = "softmap";
     stats_.samples = samples;
     smoothness_ = maps_detail::smoothness_term(b, options.transport.smoothness_weight);
@@ -128,7 +154,8 @@ std::unique_ptr<InputMap> make_soft_map(const Surface& a, const Surface& b, Spar
 
 std::unique_ptr<InputMap> soft_map(const Surface& a, const Surface& b, const std::string& path,
                                    const SoftMapOptions& options) {
-  return make_soft_map(a, b, read_matrix_market(path), options, path);
+  return make_soft_map(a, b, read_matrix_market(path, true, b.num_vertices(), a.num_vertices(), options.transposed),
+                       options, path);
 }
 
 }  // namespace homap

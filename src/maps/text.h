@@ -8,6 +8,7 @@
 
 #include "common/numbers.h"
 #include "homap/error.h"
+#include "homap/io.h"
 #include "homap/surface.h"
 
 namespace homap::maps_detail {
@@ -16,6 +17,7 @@ namespace homap::maps_detail {
 class TextLines {
  public:
   explicit TextLines(std::string path, char comment = '#') : path_(std::move(path)), comment_(comment) {
+    check_input_file(path_);
     in_.open(path_);
     if (!in_) throw InputError(path_ + ": cannot open file");
   }
@@ -23,7 +25,7 @@ class TextLines {
   /// Next non-empty line split into tokens; false at the end of the file.
   bool next(std::vector<std::string_view>& tokens) {
     while (std::getline(in_, line_)) {
-      ++number_;
+      if (++number_ == 1 && line_.rfind("\xEF\xBB\xBF", 0) == 0) line_.erase(0, 3);  // UTF-8 byte order mark
       if (const auto c = line_.find(comment_); c != std::string::npos) line_.resize(c);
       tokens.clear();
       std::string_view rest(line_);

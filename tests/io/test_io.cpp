@@ -7,6 +7,7 @@
 
 #include "homap/error.h"
 #include "homap/io.h"
+#include "test_files.h"
 #include "test_meshes.h"
 
 using namespace homap;
@@ -16,27 +17,11 @@ namespace {
 
 std::string data(const std::string& name) { return std::string(HOMAP_TEST_DATA) + "/" + name; }
 
-/// A fresh temporary directory per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "homap-io-XXXXXX").string();
-    path_ = mkdtemp(pattern.data());
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  size_t entries() const { return size_t(std::distance(fs::directory_iterator(path_), fs::directory_iterator())); }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
+using test::write_bytes;
 
 const MatrixX3i tetra_faces = (MatrixX3i(4, 3) << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3).finished();
 const MatrixX3d tetra_vertices = (MatrixX3d(4, 3) << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1).finished();
-
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-}
 
 template <class T>
 void put(std::string& out, T value, bool big_endian) {
@@ -198,7 +183,7 @@ TEST(WriteMesh, RoundTripsExactlyInEveryFormat) {
   MatrixX3d V = torus.V();
   V(0, 0) = 1.0 / 3.0;  // values without a short decimal form
   V(1, 1) = -1e-300;
-  V(2, 2) = 12345678.9012345678;
+  V(2, 2) += 0.0123456789012345678;
   for (const std::string name : {"t.obj", "t.off", "t.ply", "t_ascii.ply"}) {
     const std::string path = dir.file(name);
     write_mesh(path, V, torus.F(), name != "t_ascii.ply");

@@ -8,6 +8,7 @@
 
 #include "homap/error.h"
 #include "homap/maps.h"
+#include "test_files.h"
 #include "test_meshes.h"
 
 namespace homap {
@@ -229,6 +230,38 @@ TEST(SoftMap, ReadAndErrors) {
   expect_input_error([&] { read_matrix_market(kData + "soft_array.mtx"); }, {"soft_array.mtx:1:", "'array'"});
   expect_input_error([&] { soft_map(s, s, kData + "soft_empty.mtx"); }, {"soft_empty.mtx", "empty map"});
   expect_input_error([&] { read_matrix_market(kData + "not_mtx.mtx"); }, {"not_mtx.mtx:1:", "not a Matrix Market"});
+}
+
+TEST(HostileMaps, DeclaredSizesAreCheckedBeforeAllocating) {
+  test::TempDir dir;
+  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (50000, 50000), }";
+  header += std::string(118 - header.size(), ' ') + "\n";
+  test::write_bytes(dir.file("C.npy"), std::string("\x93NUMPY\x01\x00", 8) + char(header.size()) + '\0' + header +
+                                           std::string(64, '\0'));
+  expect_input_error([&] { read_npy(dir.file("C.npy")); },
+                     {"C.npy", "declares 50000 x 50000 values of 8 bytes", "only 64 bytes"});
+  const Surface s = small();
+  test::write_bytes(dir.file("W.mtx"), "%%MatrixMarket matrix coordinate real general\n999999999 999999999 1\n1 1 1\n");
+  expect_input_error([&] { soft_map(s, s, dir.file("W.mtx")); },
+                     {"W.mtx:2:", "999999999 x 999999999", "|V_B| x |V_A| = 9 x 9"});
+}
+
+TEST(HostileMaps, SubnormalSoftMapWeightsAreNormalized) {
+  const Surface s = small();
+  SparseMatrix W(9, 9);
+  for (Index v = 0; v < 9; ++v) W.insert(v, v) = 1e-320;
+  const auto map = make_soft_map(s, s, W);
+  TransportStats stats;
+  const Eigen::MatrixXcd z = Eigen::MatrixXcd::Constant(9, 1, std::complex<double>(0.6, 0.8));
+  const Eigen::MatrixXcd out = map->transport(z, stats);
+  EXPECT_TRUE(out.allFinite());
+  EXPECT_LT((out - z).norm(), 1e-12);
+}
+
+TEST(HostileMaps, AllZeroFunctionalMapIsRefused) {
+  const Surface s = small();
+  const Eigen::MatrixXd phi = Eigen::MatrixXd::Random(9, 2);
+  expect_input_error([&] { make_functional_map(s, s, Eigen::MatrixXd::Zero(2, 2), phi, phi); }, {"C is all zero"});
 }
 
 TEST(Alignment, RecoversAScaledRigidMotion) {
