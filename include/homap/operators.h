@@ -14,8 +14,8 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 SparseMatrix exterior_derivative0(const Surface& s);
 /// d1: |F| x |E|, (d1 α)_f = sum of α over the face's three halfedges (with edge signs).
 SparseMatrix exterior_derivative1(const Surface& s);
-/// Diagonal of the cotan Hodge star on 1-forms: w_e = (cot α_e + cot β_e) / 2 (cotangents clamped for
-/// near-degenerate triangles so the weights stay finite).
+/// Diagonal of the cotan Hodge star on 1-forms: w_e = (cot α_e + cot β_e) / 2 (finite: Surface admits no
+/// angle below 1e-5 rad).
 Eigen::VectorXd cotan_edge_weights(const Surface& s);
 /// Cotan Laplacian d0ᵀ diag(w) d0 (|V| x |V|, positive semi-definite, constants in its kernel).
 SparseMatrix cotan_laplacian(const Surface& s);

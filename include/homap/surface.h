@@ -13,7 +13,8 @@ using MatrixX3d = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using MatrixX3i = Eigen::Matrix<Index, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using MatrixX2i = Eigen::Matrix<Index, Eigen::Dynamic, 2, Eigen::RowMajor>;
 
-/// Closed, connected, consistently oriented, manifold triangle mesh without isolated vertices.
+/// Closed, connected, consistently oriented, manifold triangle mesh without isolated vertices, with
+/// coordinates within ±1e15, at least 1e-15 across, and no triangle angle below 1e-5 rad (homap/limits.h).
 /// Construction validates all of this and throws InputError naming the first offending element; `source`
 /// (usually the file name) prefixes every message. Construction is O(n) expected time.
 ///

@@ -15,18 +15,11 @@
 namespace homap {
 namespace {
 
-// |cot| ≤ 1e5 keeps weights finite on (near-)degenerate triangles; a regular triangle's cotangents are O(1),
-// so the bound only bites on angles below ~1e-5 rad.
-constexpr double kMaxCotangent = 1e5;
-
 // Matrix size from which the solver orders with METIS nested dissection instead of AMD (see the constructor).
 constexpr Index kNestedDissectionThreshold = 100000;
 
-double clamped_cotangent(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const double sine = a.cross(b).norm(), cosine = a.dot(b);
-  if (!(sine > 0)) return cosine >= 0 ? kMaxCotangent : -kMaxCotangent;
-  return std::clamp(cosine / sine, -kMaxCotangent, kMaxCotangent);
-}
+// Surface guarantees every angle in [1e-5, π − 1e-5] (homap/limits.h), so |cot| <= 1e5 and sine > 0.
+double cotangent(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.dot(b) / a.cross(b).norm(); }
 
 }  // namespace
 
@@ -56,7 +49,7 @@ Eigen::VectorXd cotan_edge_weights(const Surface& s) {
   for (Index h = 0; h < s.num_halfedges(); ++h) {
     // h = 3f+k spans corners k, k+1 of face f; its opposite corner k+2 is head(next(h)).
     const Eigen::Vector3d o = s.position(s.head(Surface::next(h)));
-    w[s.edge(h)] += 0.5 * clamped_cotangent(s.position(s.tail(h)) - o, s.position(s.head(h)) - o);
+    w[s.edge(h)] += 0.5 * cotangent(s.position(s.tail(h)) - o, s.position(s.head(h)) - o);
   }
   return w;
 }

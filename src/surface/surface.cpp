@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/union_find.h"
+#include "surface/geometry_check.h"
 #include "homap/error.h"
 
 namespace homap {
@@ -204,6 +205,7 @@ Surface::Surface(MatrixX3d V, MatrixX3i F, std::string source)
   if (euler_characteristic() % 2 != 0 || euler_characteristic() > 2)
     throw NumericalError(where + "internal: Euler characteristic " + std::to_string(euler_characteristic()) +
                          " of a closed orientable surface");
+  surface_detail::check_geometry(V_, F_, where);
 }
 
 Index Surface::find_halfedge(Index u, Index v) const {

@@ -75,19 +75,6 @@ TEST(Operators, DirichletEnergyOfCoordinatesIsTwiceTheArea) {
   }
 }
 
-TEST(Operators, DegenerateTrianglesGiveFiniteWeights) {
-  // Vertex 3 on the segment between vertices 0 and 1: faces touching it have zero area.
-  MatrixX3d V(4, 3);
-  V << 0, 0, 0, 2, 0, 0, 1, 1, 0, 1, 0, 0;
-  MatrixX3i F(4, 3);
-  F << 0, 1, 2, 0, 2, 3, 0, 3, 1, 1, 3, 2;
-  const Surface s(V, F, "flat");
-  const Eigen::VectorXd w = cotan_edge_weights(s);
-  EXPECT_TRUE(w.allFinite());
-  EXPECT_LE(w.cwiseAbs().maxCoeff(), 1e5);
-  EXPECT_TRUE(SparseMatrix(cotan_laplacian(s)).coeffs().allFinite());
-}
-
 TEST(Operators, SolverMatchesEigenOnShiftedLaplacian) {
   const Surface s = test::grid_torus(20, 10);
   const SparseMatrix A = cotan_laplacian(s) + SparseMatrix(lumped_mass(s).asDiagonal());

@@ -81,3 +81,35 @@ TEST(SurfaceValidation, BoundaryLoopsOfAnOpenCylinder) {
   EXPECT_NE(m.find("2 boundary loops"), std::string::npos) << m;
   EXPECT_NE(m.find("10 boundary edges"), std::string::npos) << m;
 }
+
+// Connectivity that is fine, coordinates that the operators cannot use: named, never a numerical failure later.
+TEST(SurfaceValidation, DegenerateGeometryIsNamed) {
+  // A flattened tetrahedron: vertex 3 on the segment between vertices 0 and 1.
+  MatrixX3d flat(4, 3);
+  flat << 0, 0, 0, 2, 0, 0, 1, 1, 0, 1, 0, 0;
+  const MatrixX3i tetra = (MatrixX3i(4, 3) << 0, 1, 2, 0, 2, 3, 0, 3, 1, 1, 3, 2).finished();
+  std::string m = error_of(flat, tetra);
+  EXPECT_NE(m.find("face 2 is degenerate: it has zero area"), std::string::npos) << m;
+
+  const Surface t = test::grid_torus(6, 5);
+  MatrixX3d V = t.V();
+  V(7, 2) = 1e16;
+  EXPECT_NE(error_of(V, t.F()).find("vertex 7 has coordinate 1e+16, beyond the supported ±1e+15"), std::string::npos);
+  V(7, 2) = 1e14;  // within the bound, but a needle: angles ~1e-14
+  EXPECT_NE(error_of(V, t.F()).find("is degenerate: its angle at vertex"), std::string::npos);
+  EXPECT_NE(error_of(t.V() * 1e-16, t.F()).find("below the supported 1e-15"), std::string::npos);
+  Surface scaled(t.V() * 1e-12, t.F(), "small but fine");
+  EXPECT_EQ(scaled.genus(), 1);
+}
+
+TEST(SurfaceValidation, SmallestAngleBoundIsSharp) {
+  // Vertex 1 of a tetrahedron is moved so that the angle at vertex 0 in face (0, 1, 2) is `angle`.
+  const MatrixX3i tetra = (MatrixX3i(4, 3) << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3).finished();
+  auto with_angle = [](double angle) {
+    MatrixX3d V(4, 3);
+    V << 0, 0, 0, 1, std::tan(angle), 0, 1, 0, 0, 1, 0, 0.5;
+    return V;
+  };
+  EXPECT_NO_THROW(Surface(with_angle(1.01e-5), tetra));
+  EXPECT_NE(error_of(with_angle(0.99e-5), tetra).find("its angle at vertex 0 is 9.9e-06 rad"), std::string::npos);
+}
