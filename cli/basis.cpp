@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "command.h"
@@ -31,6 +32,7 @@ double geometric_length(const Surface& s, const Loop& loop) {
 
 int run(const BasisArgs& args) {
   using clock = std::chrono::steady_clock;
+  if (!args.output.empty()) check_output_path(args.output, {args.mesh, args.loops});
   auto t = clock::now();
   const Surface s = read_surface(args.mesh);
   const double t_load = since(t);
@@ -100,7 +102,7 @@ const Registration registration{Command{
       sub.add_option("MESH", args->mesh, "closed surface (OBJ/OFF/PLY)")->required()->check(CLI::ExistingFile);
       auto* root = sub.add_option("--root", args->root, "root vertex of the tree-cotree loops (default: the vertex "
                                                         "closest to the centroid)")
-                       ->check(CLI::NonNegativeNumber);
+                       ->check(CLI::Range(0, std::numeric_limits<Index>::max()));
       sub.add_option("--loops", args->loops,
                      "use these 2g loops instead (one closed vertex sequence per line, first vertex not repeated)")
           ->check(CLI::ExistingFile)

@@ -111,7 +111,13 @@ Eigen::Vector3d deform(const Eigen::Vector3d& q, double length) {
 }
 
 int run_example(const ExampleArgs& o) {
-  std::filesystem::create_directories(o.out);
+  std::error_code error;
+  std::filesystem::create_directories(o.out, error);
+  if (error || !std::filesystem::is_directory(o.out))
+    throw InputError("--out " + o.out + ": cannot create the folder (" +
+                     (error ? error.message() : std::string("a file of that name exists")) + ")");
+  const std::string pa = o.out + "/A.obj", pb = o.out + "/B.obj", pm = o.out + "/twist.vtpm";
+  for (const std::string& path : {pa, pb, pm}) check_output_path(path);
   const Surface a = generate_surface({2, o.vertices_a, SurfaceFamily::RingChain});
   const Surface b0 = generate_surface({2, o.vertices_b, SurfaceFamily::RingChain});
   const Frame frame = principal_frame(a.V());
@@ -130,10 +136,11 @@ int run_example(const ExampleArgs& o) {
     targets.row(v) = frame.to_world(deform(twist(local_a[v]), length)).transpose();
   const std::vector<SurfacePoint> image = closest_points(b, targets);
 
-  const std::string pa = o.out + "/A.obj", pb = o.out + "/B.obj", pm = o.out + "/twist.vtpm";
+  OutputBatch outputs;  // all three files or none
   write_mesh(pa, a.V(), a.F());
   write_mesh(pb, b.V(), b.F());
   write_vtpm(pm, b, image);
+  outputs.commit();
   std::cout << fmt::format("A: {} ({} vertices, genus {})\nB: {} ({} vertices, genus {})\nmap: {} ({}-fold Dehn "
                            "twist about one handle, then closest-point projection)\n",
                            pa, a.num_vertices(), a.genus(), pb, b.num_vertices(), b.genus(), pm, o.twists);

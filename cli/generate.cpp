@@ -31,6 +31,7 @@ const Registration registration{Command{
           ->transform(CLI::CheckedTransformer(families, CLI::ignore_case));
       sub.add_option("-o,--output", args->output, "output mesh (.obj, .off or .ply)")->required();
       return [args] {
+        check_output_path(args->output);
         const auto t0 = std::chrono::steady_clock::now();
         const Surface s = generate_surface(args->options);
         write_mesh(args->output, s.V(), s.F());

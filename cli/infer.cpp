@@ -4,12 +4,15 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "options.h"
 #include "homap/error.h"
 #include "homap/infer.h"
 #include "homap/io.h"
+#include "homap/limits.h"
 #include "homap/maps.h"
 #include "homap/paths.h"
 #include "homap/report.h"
@@ -58,6 +61,17 @@ void check_map_source(const InferArgs& o) {
   if (!o.fmap.empty() && !o.fmap_bases.empty() && o.fmap_eigen > 0)
     throw InputError("--fmap takes either --fmap-bases or --fmap-eigen, not both");
   if (!o.align_landmarks.empty() && !o.project) throw InputError("--align-landmarks goes with --project");
+  if (o.align_scale && o.align_landmarks.empty()) throw InputError("--align-scale goes with --align-landmarks");
+}
+
+// Every output location, before the first stage: a bad path must not cost the whole run, nor overwrite an input.
+void check_outputs(const InferArgs& o) {
+  std::vector<std::string> inputs = {o.mesh_a, o.mesh_b, o.vtpm, o.v2v, o.samples, o.softmap, o.fmap,
+                                     o.landmark_pairs, o.loops_a, o.loops_b};
+  for (const auto* list : {&o.landmarks, &o.fmap_bases, &o.align_landmarks})
+    inputs.insert(inputs.end(), list->begin(), list->end());
+  check_output_path(o.output, inputs);
+  if (!o.report.empty()) check_output_path(o.report, inputs);
 }
 
 std::unique_ptr<InputMap> make_map(const InferArgs& o, const Surface& a, const Surface& b) {
@@ -100,6 +114,7 @@ int run_infer(const InferArgs& o) {
     if (level >= min_level) std::cerr << line << std::endl;
   };
   check_map_source(o);
+  check_outputs(o);
   const auto t_start = std::chrono::steady_clock::now();
   const Surface a = read_surface(o.mesh_a);
   const Surface b = read_surface(o.mesh_b);
@@ -154,6 +169,7 @@ int run_infer(const InferArgs& o) {
                      r.map_stats.clamped, r.map_stats.filled, r.map_stats.near_zero));
 
   const std::string json = result_json(r, a, b);
+  OutputBatch outputs;  // result.json and the report: both or neither
   write_atomically(o.output, [&](std::ostream& out) { out << json; });
   if (!o.report.empty()) {
     ReportInputs report;
@@ -187,8 +203,9 @@ int run_infer(const InferArgs& o) {
       log(1, std::string("[report]    image cycles unavailable (") + e.what() + "); showing B's basis instead");
     }
     write_report_html(o.report, report);
-    log(1, "[report]    " + o.report);
   }
+  outputs.commit();
+  if (!o.report.empty()) log(1, "[report]    " + o.report);
   std::cout << "homology map M (A's basis -> B's basis), status " << to_string(r.matching.status) << ":\n"
             << format_matrix(r.matching.homology_map, "  ") << "result: " << o.output << "\n";
   if (!o.report.empty()) std::cout << "report: " << o.report << "\n";
@@ -228,8 +245,10 @@ const Registration registration{Command{
           ->expected(2)
           ->check(CLI::ExistingFile);
       sub.add_flag("--align-scale", o->align_scale, "with --align-landmarks: also fit a uniform scale");
-      sub.add_option("--root-a", o->root_a, "root vertex of A's tree-cotree basis (default: nearest the centroid)");
-      sub.add_option("--root-b", o->root_b, "root vertex of B's tree-cotree basis");
+      sub.add_option("--root-a", o->root_a, "root vertex of A's tree-cotree basis (default: nearest the centroid)")
+          ->check(CLI::Range(0, std::numeric_limits<Index>::max()));
+      sub.add_option("--root-b", o->root_b, "root vertex of B's tree-cotree basis")
+          ->check(CLI::Range(0, std::numeric_limits<Index>::max()));
       sub.add_option("--loops-a", o->loops_a, "user basis on A: 2g closed vertex loops, one per line")
           ->check(CLI::ExistingFile);
       sub.add_option("--loops-b", o->loops_b, "user basis on B")->check(CLI::ExistingFile);
@@ -238,11 +257,11 @@ const Registration registration{Command{
       sub.add_option("--metric", o->metric, "inner product of 1-forms in Eq. 18: edges (default) | hodge")
           ->check(CLI::IsMember({"edges", "hodge"}));
       sub.add_option("--time-limit", o->time_limit, "solver time limit in seconds (default 60)")
-          ->check(CLI::NonNegativeNumber);
+          ->check(finite_in(0, 1e9));
       sub.add_option("--threads", o->threads, "solver threads (0: one per core, default; same answer for any)")
-          ->check(CLI::NonNegativeNumber);
+          ->check(CLI::Range(0, MatchingOptions::kMaxThreads));
       sub.add_option("--smoothness", o->smoothness, "weight of the harmonic regularizer in transport (1e-3)")
-          ->check(CLI::NonNegativeNumber);
+          ->check(finite_in(0, limits::kMaxSmoothness, true));
       sub.add_option("--report", o->report, "also write a self-contained interactive HTML report");
       sub.add_flag("-q,--quiet", o->quiet, "no progress output");
       sub.add_flag("-v,--verbose", o->verbose, "more progress output");

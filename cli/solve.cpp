@@ -5,12 +5,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "command.h"
+#include "json_file.h"
+#include "options.h"
 #include "homap/error.h"
 #include "homap/io.h"
 #include "homap/matching.h"
@@ -35,12 +36,13 @@ Matrix read_matrix(const json& doc, const std::string& file, const char* key, bo
   const json& rows = doc.at(key);
   if (!rows.is_array()) throw InputError(file + ": \"" + key + "\" must be a list of lists");
   const size_t n = rows.size();
+  for (size_t i = 0; i < n; ++i)  // all rows before allocating n x n
+    if (!rows[i].is_array() || rows[i].size() != n)
+      throw InputError(fmt::format("{}: \"{}\" row {} must be a list of {} numbers (the matrix is square)", file,
+                                   key, i, n));
   Matrix M(n, n);
   for (size_t i = 0; i < n; ++i) {
     const json& row = rows[i];
-    if (!row.is_array() || row.size() != n)
-      throw InputError(fmt::format("{}: \"{}\" row {} must be a list of {} numbers (the matrix is square)", file,
-                                   key, i, n));
     for (size_t j = 0; j < n; ++j) {
       const json& v = row[j];
       if (!v.is_number())
@@ -70,14 +72,8 @@ json to_json(const MatrixXi& M) {
 }
 
 int run(const SolveArgs& args) {
-  std::ifstream in(args.input);
-  if (!in) throw InputError(args.input + ": cannot open file");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(args.input + ": invalid JSON: " + e.what());
-  }
+  if (!args.output.empty()) check_output_path(args.output, {args.input});
+  const json doc = read_json_file(args.input);
   if (!doc.is_object()) throw InputError(args.input + ": expected a JSON object with keys gram, target, omega_a, omega_b");
   MatchingProblem problem;
   problem.gram = read_matrix<Eigen::MatrixXd>(doc, args.input, "gram", false);
@@ -133,14 +129,14 @@ const Registration registration{Command{
       sub.add_option("-o,--output", args->output, "result JSON (default: standard output)");
       sub.add_option("--time-limit", args->time_limit, "seconds; then the best matrix and a certified bound return")
           ->capture_default_str()
-          ->check(CLI::NonNegativeNumber);
+          ->check(finite_in(0, 1e9));
       sub.add_option("--runner-up-gap", args->runner_up_gap, "search the runner-up up to best + gap·det(G)^{1/n}")
           ->capture_default_str()
-          ->check(CLI::NonNegativeNumber);
+          ->check(finite_in(0, 1e6));
       sub.add_flag("--no-runner-up", args->no_runner_up, "do not search the runner-up");
       sub.add_option("--threads", args->threads, "search threads (0: one per core; the answer is the same for any)")
           ->capture_default_str()
-          ->check(CLI::NonNegativeNumber);
+          ->check(CLI::Range(0, MatchingOptions::kMaxThreads));
       return [args] { return run(*args); };
     }}};
 

@@ -2,11 +2,11 @@
 // Maps loops on A through the inferred homology map and writes a shortest loop on B in each image class.
 #include <fmt/format.h>
 
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "json_file.h"
 #include "homap/error.h"
 #include "homap/io.h"
 #include "homap/paths.h"
@@ -25,16 +25,6 @@ std::string format_vector(const Eigen::VectorXi& h) {
   return out + "]";
 }
 
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open file", path));
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: not valid JSON: {}", path, e.what()));
-  }
-}
-
 const nlohmann::json& key(const nlohmann::json& j, const std::string& path, const char* name) {
   if (!j.is_object() || !j.contains(name))
     throw InputError(fmt::format("{}: key \"{}\" is missing (expected the output of `homap infer`)", path, name));
@@ -45,10 +35,11 @@ MatrixXi read_int_matrix(const nlohmann::json& j, const std::string& path, const
   const auto& m = key(j, path, name);
   if (!m.is_array() || m.empty() || !m[0].is_array())
     throw InputError(fmt::format("{}: \"{}\" must be a non-empty list of rows", path, name));
+  for (size_t i = 0; i < m.size(); ++i)  // every row before allocating
+    if (!m[i].is_array() || m[i].size() != m[0].size())
+      throw InputError(fmt::format("{}: \"{}\" row {} does not have {} entries", path, name, i, m[0].size()));
   MatrixXi out(Index(m.size()), Index(m[0].size()));
   for (Index i = 0; i < out.rows(); ++i) {
-    if (!m[i].is_array() || Index(m[i].size()) != out.cols())
-      throw InputError(fmt::format("{}: \"{}\" row {} does not have {} entries", path, name, i, out.cols()));
     for (Index k = 0; k < out.cols(); ++k) {
       if (!m[i][k].is_number_integer())
         throw InputError(fmt::format("{}: \"{}\"[{}][{}] is not an integer", path, name, i, k));
@@ -91,7 +82,8 @@ HomologyBasis basis_from_result(const Surface& s, const std::vector<std::vector<
 }
 
 int run(const TransferArgs& args) {
-  const nlohmann::json result = read_json(args.result);
+  check_output_path(args.output, {args.result, args.mesh_a, args.mesh_b, args.loops});
+  const nlohmann::json result = read_json_file(args.result);
   const Surface a = read_surface(args.mesh_a);
   const Surface b = read_surface(args.mesh_b);
   if (a.genus() != b.genus())

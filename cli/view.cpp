@@ -1,11 +1,11 @@
 // homap view RESULT.json A_MESH B_MESH -o report.html [--image-cycles FILE] [--potentials] [--export PREFIX]:
 // the interactive HTML report of a result (and viewer exports), without rerunning the inference.
 #include <fmt/format.h>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "json_file.h"
 #include "homap/error.h"
 #include "homap/harmonic.h"
 #include "homap/homology.h"
@@ -19,16 +19,6 @@ struct ViewArgs {
   std::string result, mesh_a, mesh_b, output, image_cycles, title, export_prefix;
   bool potentials = false;
 };
-
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read " + path);
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ": not valid JSON: " + e.what());
-  }
-}
 
 MatrixXi int_matrix(const nlohmann::json& m) {
   const Index n = Index(m.size());
@@ -54,12 +44,24 @@ std::vector<VertexField> potential_fields(const Eigen::MatrixXd& phi) {
   return fields;
 }
 
+std::vector<std::string> export_paths(const ViewArgs& args) {
+  if (args.export_prefix.empty()) return {};
+  const std::string& p = args.export_prefix;
+  std::vector<std::string> paths = {p + ".cycles_a.obj", p + ".cycles_a.ply", p + ".cycles_b.obj", p + ".cycles_b.ply"};
+  if (args.potentials) paths.insert(paths.end(), {p + ".a.ply", p + ".b.ply"});
+  return paths;
+}
+
 int run(const ViewArgs& args) {
+  const std::vector<std::string> inputs = {args.result, args.mesh_a, args.mesh_b, args.image_cycles};
+  check_output_path(args.output, inputs);
+  const std::vector<std::string> exports = export_paths(args);
+  for (const std::string& path : exports) check_output_path(path, inputs);
   const Surface a = read_surface(args.mesh_a), b = read_surface(args.mesh_b);
   ReportInputs in;
   in.a = &a;
   in.b = &b;
-  in.result = read_json(args.result);
+  in.result = read_json_file(args.result);
   in.result_source = args.result;
   in.title = args.title;
   if (!args.image_cycles.empty()) in.image_cycles_b = read_vertex_loops(args.image_cycles);
@@ -75,28 +77,25 @@ int run(const ViewArgs& args) {
     in.potentials_a = harmonic_potentials(a, loops_a, nullptr);
     in.potentials_b = harmonic_potentials(b, loops_b, &cohomology);
   }
+  OutputBatch outputs;  // the report and every export, or nothing
   write_report_html(args.output, in);
-  std::cout << "report: " << args.output << "\n";
-  if (!args.export_prefix.empty()) {
+  if (!exports.empty()) {
     const auto& r = in.result;
     const auto cycles_a = r["basis_a"].get<std::vector<std::vector<Index>>>();
     const auto cycles_b =
         in.image_cycles_b.empty() ? r["basis_b"].get<std::vector<std::vector<Index>>>() : in.image_cycles_b;
-    const std::string& p = args.export_prefix;
-    std::vector<std::string> written = {p + ".cycles_a.obj", p + ".cycles_a.ply", p + ".cycles_b.obj",
-                                        p + ".cycles_b.ply"};
-    write_cycles_obj(written[0], a, cycles_a);
-    write_cycles_ply(written[1], a, cycles_a);
-    write_cycles_obj(written[2], b, cycles_b);
-    write_cycles_ply(written[3], b, cycles_b);
-    if (in.potentials_a.size()) {
-      written.push_back(p + ".a.ply");
-      written.push_back(p + ".b.ply");
-      write_mesh_with_scalars_ply(written[4], a, potential_fields(in.potentials_a));
-      write_mesh_with_scalars_ply(written[5], b, potential_fields(in.potentials_b));
+    write_cycles_obj(exports[0], a, cycles_a);
+    write_cycles_ply(exports[1], a, cycles_a);
+    write_cycles_obj(exports[2], b, cycles_b);
+    write_cycles_ply(exports[3], b, cycles_b);
+    if (args.potentials) {
+      write_mesh_with_scalars_ply(exports[4], a, potential_fields(in.potentials_a));
+      write_mesh_with_scalars_ply(exports[5], b, potential_fields(in.potentials_b));
     }
-    for (const auto& f : written) std::cout << "export: " << f << "\n";
   }
+  outputs.commit();
+  std::cout << "report: " << args.output << "\n";
+  for (const auto& f : exports) std::cout << "export: " << f << "\n";
   return 0;
 }
 

@@ -7,13 +7,14 @@
 
 #include "homap/error.h"
 #include "homap/harmonic.h"
+#include "homap/limits.h"
 
 namespace homap {
 namespace maps_detail {
 
 SparseMatrix smoothness_term(const Surface& b, double weight) {
-  if (!(weight > 0) || !std::isfinite(weight))
-    throw InputError("smoothness weight must be positive and finite, got " + std::to_string(weight));
+  if (!(weight > 0) || !(weight <= limits::kMaxSmoothness))
+    throw InputError("smoothness weight must be in (0, 1e6], got " + std::to_string(weight));
   const SparseMatrix L = cotan_laplacian(b);
   const Eigen::VectorXd m = lumped_mass(b);
   // M̃ = M / mean(M): B in units where the average vertex area is 1, so w neither depends on the mesh's units
@@ -74,7 +75,7 @@ void fill_harmonically(const SparseMatrix& smoothness, Eigen::MatrixXcd& z, cons
     return;
   }
   if (good == 0)
-    throw NumericalError("input map (" + stats.kind + ") leaves every vertex of B empty or near zero");
+    throw InputError("input map (" + stats.kind + ") leaves every vertex of B empty or near zero");
   SparseMatrix K = smoothness;
   Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(n, z.cols());
   for (Index v = 0; v < n; ++v)

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "homap/error.h"
+#include "homap/limits.h"
 #include "homap/matching.h"
 #include "matching/lattice.h"
 #include "matching/solver.h"
@@ -17,6 +19,12 @@ namespace {
 using namespace matching_detail;
 
 std::string shape(Eigen::Index r, Eigen::Index c) { return std::to_string(r) + "x" + std::to_string(c); }
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
 
 MatrixXl widen(const MatrixXi& A) { return A.cast<i64>(); }
 
@@ -124,6 +132,10 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
       if (!std::isfinite(problem.target(i, j)))
         throw InputError("matching: target entry (" + std::to_string(i) + ", " + std::to_string(j) +
                          ") is not finite");
+      if (std::abs(problem.target(i, j)) > limits::kMaxTargetEntry)
+        throw InputError("matching: target entry (" + std::to_string(i) + ", " + std::to_string(j) + ") = " +
+                         number(problem.target(i, j)) + " is beyond the supported ±" +
+                         number(limits::kMaxTargetEntry));
       if (std::abs(problem.gram(i, j) - problem.gram(j, i)) > 1e-9 * scale)
         throw InputError("matching: gram is not symmetric at entry (" + std::to_string(i) + ", " +
                          std::to_string(j) + ")");
@@ -142,9 +154,13 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
   if (n == 0) return result;  // genus 0: the empty map is the only one
   const Eigen::MatrixXd G = 0.5 * (problem.gram + problem.gram.transpose());
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(G, Eigen::EigenvaluesOnly);
-  if (eig.info() != Eigen::Success || !(eig.eigenvalues()(0) > 1e-12 * eig.eigenvalues()(n - 1)))
-    throw InputError("matching: gram is not positive definite (smallest eigenvalue " +
-                     std::to_string(eig.eigenvalues()(0)) + ")");
+  const double lowest = eig.eigenvalues()(0), highest = eig.eigenvalues()(n - 1);
+  if (eig.info() != Eigen::Success || !(lowest > 0))
+    throw InputError("matching: gram is not positive definite (smallest eigenvalue " + number(lowest) + ")");
+  if (!(lowest * limits::kMaxGramCondition > highest))
+    throw InputError("matching: gram is too ill-conditioned: eigenvalues from " + number(lowest) + " to " +
+                     number(highest) + ", condition number " + number(highest / lowest) + " (at most " +
+                     number(limits::kMaxGramCondition) + " is supported)");
 
   SolverOutput out = solve_exact(G, problem.target, K, T, options);
 

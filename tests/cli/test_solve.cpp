@@ -145,7 +145,7 @@ TEST_F(SolveCli, BadInputsExitTwoWithoutOutput) {
   EXPECT_EQ(homap("solve " + write(instance()).string() + " --threads two", dir_).exit_code, 2);
   const CliRun many = homap("solve " + write(instance()).string() + " --threads 5000", dir_);
   EXPECT_EQ(many.exit_code, 2);
-  EXPECT_NE(many.err.find("threads must be between 0"), std::string::npos) << many.err;
+  EXPECT_NE(many.err.find("not in range 0 to 1024"), std::string::npos) << many.err;
 }
 
 TEST_F(SolveCli, ThreadCountGivesTheSameResult) {

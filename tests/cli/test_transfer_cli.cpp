@@ -141,7 +141,7 @@ TEST_F(TransferCli, BadInputExitsTwoWithoutOutput) {
   std::ofstream(far_loops) << "0 1 100000\n";
   const std::string torus = (dir_ / "torus.obj").string(), other = (dir_ / "other.obj").string();
   for (const Case& c : std::vector<Case>{
-           {"invalid JSON", bad_json + " " + meshes(), "not valid JSON"},
+           {"invalid JSON", bad_json + " " + meshes(), "invalid JSON"},
            {"missing homology_map", no_map + " " + meshes(), "homology_map"},
            {"missing result file", (dir_ / "nope.json").string() + " " + meshes(), "cannot open"},
            {"missing mesh", good + " " + torus + " " + (dir_ / "nope.obj").string(), "nope.obj"},

@@ -563,6 +563,32 @@ TEST(MatchingInput, RejectsNonFiniteTarget) {
   EXPECT_THROW(solve_symplectic_matching(p), InputError);
 }
 
+TEST(MatchingInput, MessagesSayWhatIsWrong) {
+  auto message = [](const MatchingProblem& p) -> std::string {
+    MatchingOptions quick;
+    quick.time_limit = 2;
+    try {
+      solve_symplectic_matching(p, quick);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  MatchingProblem p = good();
+  p.target(0, 0) = 1e15;  // beyond the lattice arithmetic: was "coset offset out of range" (exit 3)
+  EXPECT_NE(message(p).find("target entry (0, 0) = 1e+15 is beyond the supported ±1e+06"), std::string::npos)
+      << message(p);
+  p = good();
+  p.target(0, 0) = 1e6;
+  EXPECT_EQ(message(p), "accepted");
+  p = good();
+  p.gram = Eigen::MatrixXd::Identity(4, 4);
+  p.gram(0, 0) = 1e12;  // was "not positive definite (smallest eigenvalue 1.000000)"
+  EXPECT_NE(message(p).find("too ill-conditioned: eigenvalues from 1 to 1e+12"), std::string::npos) << message(p);
+  p.gram(0, 0) = -3;
+  EXPECT_NE(message(p).find("not positive definite (smallest eigenvalue -3)"), std::string::npos) << message(p);
+}
+
 TEST(MatchingInput, RejectsBadOmega) {
   MatchingProblem p = good();
   p.omega_a(0, 2) = 2;  // not antisymmetric
