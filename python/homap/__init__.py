@@ -50,7 +50,7 @@ def write_mesh(path, V, F, binary_ply=True):
     """Writes V (n, 3), F (m, 3) as OBJ, OFF or PLY (by extension), atomically, with exactly round-tripping
     coordinates."""
     V, F = _v.mesh(V, F, "")
-    _homap.write_mesh(os.fspath(path), V, F, bool(binary_ply))
+    _homap.write_mesh(_v.path(path, "path"), V, F, bool(binary_ply))
 
 
 def generate(genus, vertices=10000, family="ring-chain"):
@@ -429,7 +429,7 @@ def benchmark_instance(genus, sigma, index):
     """
     genus = _v.integer(genus, "genus", 1, 33)
     sigma = _v.real(sigma, "sigma")
-    index = _v.integer(index, "index", 0)
+    index = _v.integer(index, "index", 0, 2**31)  # the C++ index is a 32-bit int
     out = _homap.benchmark_matching_instance(genus, sigma, index)
     for key in ("omega_a", "omega_b", "planted"):
         out[key] = np.asarray(out[key], dtype=np.int64)

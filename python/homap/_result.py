@@ -4,8 +4,11 @@ import json
 
 import numpy as np
 
+from . import _validate
+
 _INT_MATRICES = ("homology_map", "cohomology_map", "intersection_form_a", "intersection_form_b")
 _REAL_MATRICES = ("unconstrained_cohomology_map", "period_matrix")
+_REQUIRED = ("genus", "homology_map", "basis_a", "basis_b")
 
 
 def _int_matrix(rows):
@@ -56,15 +59,33 @@ class Result:
             setattr(self, key, value)
 
     @classmethod
-    def from_json(cls, text):
-        """A Result from result.json text (e.g. written by `homap infer`)."""
-        return cls(json.loads(text))
+    def from_json(cls, text, source="result"):
+        """A Result from result.json text (e.g. written by `homap infer`). Raises ValueError (naming ``source``)
+        unless the text is a JSON object with the keys of a result."""
+        try:
+            data = json.loads(text)
+        except (ValueError, TypeError) as e:
+            raise ValueError(f"{source}: not valid JSON ({e})") from None
+        if not isinstance(data, dict):
+            raise ValueError(f"{source}: expected a JSON object (the result of homap infer), got {type(data).__name__}")
+        missing = [key for key in _REQUIRED if key not in data]
+        if missing:
+            raise ValueError(f"{source}: not a homap result: missing {', '.join(map(repr, missing))}")
+        try:
+            return cls(data)
+        except (ValueError, TypeError, KeyError, AttributeError) as e:
+            raise ValueError(f"{source}: malformed result ({type(e).__name__}: {e})") from None
 
     @classmethod
     def load(cls, path):
-        """A Result from a result.json file."""
-        with open(path, encoding="utf-8") as f:
-            return cls.from_json(f.read())
+        """A Result from a result.json file; ValueError if it is missing, unreadable or not a result."""
+        path = _validate.existing_file(path, "path")
+        try:
+            with open(path, encoding="utf-8-sig") as f:
+                text = f.read()
+        except (OSError, UnicodeDecodeError) as e:
+            raise ValueError(f"{path}: cannot read ({e})") from None
+        return cls.from_json(text, path)
 
     def to_dict(self):
         """The result as plain JSON data (lists, numbers, strings), keys as in result.json."""

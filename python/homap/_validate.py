@@ -18,11 +18,22 @@ def is_path(x):
     return isinstance(x, (str, os.PathLike))
 
 
+def path(x, name):
+    if not is_path(x):
+        raise ValueError(f"{name}: expected a file path (str or os.PathLike), got {type(x).__name__}")
+    p = os.fspath(x)
+    if isinstance(p, bytes):
+        p = os.fsdecode(p)
+    return p
+
+
 def existing_file(x, name):
-    path = os.fspath(x)
-    if not os.path.isfile(path):
-        raise ValueError(f"{name}: no such file: {path!r}")
-    return path
+    p = path(x, name)
+    if not os.path.exists(p):
+        raise ValueError(f"{name}: no such file: {p!r}")
+    if not os.path.isfile(p):  # a directory, device or FIFO (/dev/zero would be read without end)
+        raise ValueError(f"{name}: not a regular file: {p!r}")
+    return p
 
 
 def _array(x, name):

@@ -361,3 +361,59 @@ def test_solve_and_infer_threads_validation(threads, message, pair):
         homap.solve(np.eye(2), np.eye(2), J, J, threads=threads)
     with pytest.raises(ValueError, match=message):
         homap.infer(*pair, v2v=identity_v2v(pair), threads=threads)
+
+
+# ---- hostile inputs (issue 16): ValueError everywhere, never TypeError, OSError or AttributeError -----------------
+
+@pytest.mark.parametrize("path, message", [
+    (None, "path: expected a file path"),
+    (3, "path: expected a file path"),
+    ("/dev/zero", "path: not a regular file"),
+])
+def test_read_mesh_bad_paths(path, message):
+    with pytest.raises(ValueError, match=message):
+        homap.read_mesh(path)
+
+
+def test_write_mesh_bad_path(torus):
+    with pytest.raises(ValueError, match="path: expected a file path"):
+        homap.write_mesh(None, *torus)
+
+
+def test_degenerate_geometry_is_value_error(torus):
+    V, F = torus
+    V = V.copy()
+    a, b, c = F[10]
+    V[a] = (V[b] + V[c]) / 2  # a zero-area triangle: was "CHOLMOD factorization failed" (RuntimeError)
+    with pytest.raises(ValueError, match="face 10 is degenerate: it has zero area"):
+        homap.homology_basis(V, F)
+
+
+def test_result_load_errors(tmp_path):
+    with pytest.raises(ValueError, match="no such file"):
+        homap.Result.load(tmp_path / "missing.json")
+    with pytest.raises(ValueError, match="not a regular file"):
+        homap.Result.load(tmp_path)
+    (tmp_path / "array.json").write_text("[1, 2]")
+    with pytest.raises(ValueError, match="array.json: expected a JSON object"):
+        homap.Result.load(tmp_path / "array.json")
+    (tmp_path / "other.json").write_text('{"genus": 1}')
+    with pytest.raises(ValueError, match="not a homap result: missing 'homology_map'"):
+        homap.Result.load(tmp_path / "other.json")
+    (tmp_path / "broken.json").write_text('{"genus": ')
+    with pytest.raises(ValueError, match="broken.json: not valid JSON"):
+        homap.Result.load(tmp_path / "broken.json")
+    with pytest.raises(ValueError, match="malformed result"):
+        homap.Result.from_json('{"genus": 1, "homology_map": 5, "basis_a": [], "basis_b": []}')
+
+
+@pytest.mark.parametrize("index", [2**31, 10**30])
+def test_benchmark_instance_index_bound(index):
+    with pytest.raises(ValueError, match="index"):
+        homap.benchmark_instance(2, 0.1, index)
+
+
+@pytest.mark.parametrize("smoothness", [0, 1e308])
+def test_smoothness_out_of_range_is_value_error(pair, smoothness):
+    with pytest.raises(ValueError, match=r"smoothness weight must be in \(0, 1e6\]"):
+        homap.infer(*pair, v2v=identity_v2v(pair), smoothness=smoothness)  # 1e308 was a RuntimeError
