@@ -31,3 +31,13 @@ homap_test(infer     homap_infer homap_generate nlohmann_json::nlohmann_json)
 homap_test(report    homap_report homap_generate nlohmann_json::nlohmann_json)
 include(report/browser.cmake)                  # headless-Chromium test of the HTML report
 homap_test(cli       nlohmann_json::nlohmann_json homap_io)
+
+# Adversarial corpus (tests/adversarial): hostile inputs to the CLI, one pytest file per class, one ctest each.
+file(GLOB _adversarial CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/adversarial/test_*.py)
+foreach(_case ${_adversarial})
+  get_filename_component(_name ${_case} NAME_WE)
+  string(REPLACE "test_" "adversarial_" _name ${_name})
+  add_test(NAME ${_name} COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${_case}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/adversarial)
+  set_tests_properties(${_name} PROPERTIES LABELS adversarial ENVIRONMENT "HOMAP_CLI=$<TARGET_FILE:homap_cli>")
+endforeach()
