@@ -64,7 +64,7 @@ class Result:
         unless the text is a JSON object with the keys of a result."""
         try:
             data = json.loads(text)
-        except (ValueError, TypeError) as e:
+        except (ValueError, TypeError, RecursionError) as e:  # RecursionError: arrays nested 1e5 deep
             raise ValueError(f"{source}: not valid JSON ({e})") from None
         if not isinstance(data, dict):
             raise ValueError(f"{source}: expected a JSON object (the result of homap infer), got {type(data).__name__}")

@@ -403,6 +403,9 @@ def test_result_load_errors(tmp_path):
     (tmp_path / "broken.json").write_text('{"genus": ')
     with pytest.raises(ValueError, match="broken.json: not valid JSON"):
         homap.Result.load(tmp_path / "broken.json")
+    (tmp_path / "deep.json").write_text("[" * 100000 + "]" * 100000)
+    with pytest.raises(ValueError, match="deep.json: not valid JSON"):
+        homap.Result.load(tmp_path / "deep.json")
     with pytest.raises(ValueError, match="malformed result"):
         homap.Result.from_json('{"genus": 1, "homology_map": 5, "basis_a": [], "basis_b": []}')
 

@@ -1,7 +1,6 @@
 // Atomic outputs: a temporary beside the (symlink-resolved) target, renamed onto it when complete, or with an
 // OutputBatch, when every file of the batch is complete; devices, FIFOs and /proc links written in place;
 // temporaries removed on error and on SIGINT/SIGTERM/SIGHUP.
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
