@@ -236,7 +236,7 @@ int main(int argc, char** argv) {
         const auto map = make_correspondence_map(*d.a, *d.b, std::move(c), "samples", 0, args.transport);
         const InferResult r = infer_homology_map(*d.a, *d.b, *d.prepared, *map, infer_options);
         run.correct = r.matching.homology_map == d.truth;
-        run.determined = r.confidence.determined;
+        run.determined = r.confidence.determined();
         run.margin = r.confidence.margin;
         run.evidence = r.confidence.evidence;
         run.spread = r.confidence.target_spread;

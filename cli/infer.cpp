@@ -163,10 +163,13 @@ int run_infer(const InferArgs& o) {
   if (r.matching.runner_up)
     log(1, fmt::format("            runner-up objective {:.6g} ({:.3g}x the optimum)", r.matching.runner_up_objective,
                        r.matching.runner_up_objective / std::max(r.matching.objective, 1e-300)));
-  if (!r.matching.uninformative_columns.empty())
-    log(1, fmt::format("warning:    the map carries no information about A's cohomology class(es) {} (their "
-                       "transported forms round to 0); those matching columns follow from the constraints alone",
-                       fmt::join(r.matching.uninformative_columns, ", ")));
+  {
+    std::string columns;
+    for (const ColumnConfidence& c : r.confidence.columns) columns += " " + to_string(c.support);
+    log(1, fmt::format("[confidence] {} (columns:{}; {} resamples)", to_string(r.confidence.support), columns,
+                       r.confidence.resamples));
+    for (const std::string& w : r.confidence.warnings) log(1, "warning:    " + w);
+  }
   log(2, fmt::format("            map: {} samples, {} clamped, {} filled, {} near zero, smoothness {:g}, {:.0f} % "
                      "consistent with their neighbours",
                      r.map_stats.samples, r.map_stats.clamped, r.map_stats.filled, r.map_stats.near_zero,
@@ -267,7 +270,7 @@ const Registration registration{Command{
       sub.add_option("--smoothness", o->smoothness,
                      "weight of the harmonic regularizer in transport: auto (default: chosen per point map by "
                      "cross-validation) or a number in (0, 1e6]")
-          ->check(CLI::IsMember({"auto"}) | finite_in(0, limits::kMaxSmoothness, true));
+          ->check(auto_or_finite_in(0, limits::kMaxSmoothness));
       sub.add_option("--report", o->report, "also write a self-contained interactive HTML report");
       sub.add_flag("-q,--quiet", o->quiet, "no progress output");
       sub.add_flag("-v,--verbose", o->verbose, "more progress output");

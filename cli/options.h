@@ -21,4 +21,16 @@ inline CLI::Validator finite_in(double low, double high, bool open_low = false) 
       "FLOAT in " + range);
 }
 
+/// "auto", or a finite number in (low, high].
+inline CLI::Validator auto_or_finite_in(double low, double high) {
+  const CLI::Validator number = finite_in(low, high, true);
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        if (text == "auto") return {};
+        const std::string error = number(text);
+        return error.empty() ? error : error + " (nor 'auto')";
+      },
+      "auto|FLOAT in (" + CLI::detail::to_string(low) + ", " + CLI::detail::to_string(high) + "]");
+}
+
 }  // namespace homap::cli

@@ -26,28 +26,37 @@ FormMetric parse_form_metric(const std::string& name);   // "edges" | "hodge"
 std::string to_string(Objective objective);
 std::string to_string(FormMetric metric);
 
-/// How well the input map determines the answer (docs/confidence.md). A column is determined when every
-/// resampled inference agrees on it and its transported class c̄_j lies close to the answer's column; the
-/// answer is determined when every column is and the runner-up is far enough (kMinMargin).
+/// How well the input map supports a column of the answer (docs/confidence.md), from strong to weak:
+/// Determined: every resampled inference agrees and the transported class lies near the answer's column;
+/// Completed: the resampled inferences agree, but the transported class is far from the answer's column (or 0):
+///   the map pins it down only weakly and the symplectic constraint chose the simplest compatible class;
+/// Ambiguous: resampled inferences disagree on it.
+enum class Support { Determined, Completed, Ambiguous };
+std::string to_string(Support s);  // "determined" | "completed" | "ambiguous"
+
 struct ColumnConfidence {
-  double agreement = 1;  ///< share of the resampled inferences whose column j equals the answer's
+  double agreement = 1;  ///< share of the resampled inferences whose column j equals the answer's (1 without them)
   double fit = 0;        ///< ‖c_j − m̄_j‖_G / ‖m̄_j‖_G: distance of the transported class from the answer's column
-  bool determined = true;
+  Support support = Support::Determined;
 };
 struct AnswerConfidence {
-  bool determined = true;
-  double margin = 0;   ///< (runner-up objective − optimum) / s, s = det(G)^{1/2g} the lattice unit
+  Support support = Support::Determined;  ///< the weakest column's
   int resamples = 0;   ///< resampled inferences run (0 for operator maps or when switched off)
-  /// Mean over resamples and columns of (c_j^resampled − c_j)ᵀ G (c_j^resampled − c_j): the noise of the target.
+  /// Mean over resamples and columns of (c_j^resampled − c_j)ᵀ G (c_j^resampled − c_j) / 2g: the noise σ² of
+  /// the target per coordinate, in the G-metric.
   double target_spread = 0;
   /// (runner-up objective − optimum) / (2 target_spread): the log-likelihood ratio of the answer over the
-  /// runner-up if the target's errors were Gaussian with that spread (0 without resamples).
+  /// runner-up if the target's errors were Gaussian with that spread (0 without resamples). Informative only:
+  /// a biased target can make it large for a wrong answer.
   double evidence = 0;
+  double margin = 0;  ///< (runner-up objective − optimum) / s, s = det(G)^{1/2g} the lattice unit
   std::vector<ColumnConfidence> columns;
-  std::vector<std::string> warnings;  ///< plain-language reasons when the answer is not determined
+  std::vector<std::string> warnings;  ///< plain language, one per reason the answer is not determined
+  bool determined() const { return support == Support::Determined; }
 };
+/// A column whose transported class is farther than this (relative, G-metric) from the answer's is Completed:
+/// no wrong answer of bench_robustness came closer than 0.78 (docs/confidence.md).
 inline constexpr double kMaxColumnFit = 0.35;
-inline constexpr double kMinMargin = 0.5;
 
 struct InferOptions {
   TreeCotreeOptions basis_a, basis_b;                            ///< tree-cotree roots
@@ -105,8 +114,8 @@ InferResult infer_homology_map(const Surface& a, const Surface& b, const Prepare
                                const InputMap& map, const InferOptions& options = {});
 
 /// The confidence of an inference (called by infer_homology_map; exposed for tests and benchmarks).
-AnswerConfidence assess_confidence(const Surface& a, const Surface& b, const PreparedPair& prepared,
-                                   const InputMap& map, const InferResult& result, const InferOptions& options);
+AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepared, const InputMap& map,
+                                   const InferResult& result, const InferOptions& options);
 
 /// The result as the JSON text documented in docs/result-format.md.
 std::string result_json(const InferResult& result, const Surface& a, const Surface& b);

@@ -35,6 +35,10 @@ class Result:
     - ``status``: "optimal" or "time_limit"
     - ``uninformative_columns``: list of int, columns of C that round to 0 (the map does not see class j)
     - ``runner_up``: None or dict {"cohomology_map": (n, n) int64, "objective": float}
+    - ``confidence``: dict: "support" ("determined", "completed" or "ambiguous", the weakest column's), "columns"
+      (per column: "agreement" of the resampled inferences, "fit" of the transported class, "support"),
+      "warnings" (plain-language reasons), "resamples", "target_spread", "evidence", "margin"
+      (docs/confidence.md); ``determined`` is True when every column is determined
     - ``settings``, ``solver`` (with "gram" as an (n, n) array), ``map``, ``harmonic_residuals``, ``timings``:
       dicts
 
@@ -57,6 +61,11 @@ class Result:
             elif isinstance(value, dict):
                 value = dict(value)
             setattr(self, key, value)
+
+    @property
+    def determined(self):
+        """True when the map determines every column of the answer (confidence "support" is "determined")."""
+        return getattr(self, "confidence", {}).get("support") == "determined"
 
     @classmethod
     def from_json(cls, text, source="result"):

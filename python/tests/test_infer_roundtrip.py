@@ -178,14 +178,17 @@ def test_landmarks_at_one_end_are_uninformative_and_the_cli_warns(example, tmp_p
     _, ib = cKDTree(VB).query(VA[ia])
     r = homap.infer(*mesh_args(example), landmarks=(ia, ib))
     assert r.uninformative_columns == [0, 1, 2, 3]
+    assert not r.determined and r.confidence["support"] != "determined"
+    assert all(c["support"] != "determined" for c in r.confidence["columns"])
     assert (r.cohomology_map @ r.intersection_form_a @ r.cohomology_map.T == r.intersection_form_b).all()
     pairs = tmp_path / "pairs.txt"
     pairs.write_text("".join(f"{a} {b}\n" for a, b in zip(ia, ib)))
     p = run_cli("infer", example["A"], example["B"], "--landmark-pairs", pairs, "-o", tmp_path / "r.json")
     assert p.returncode == 0, p.stderr
-    assert "carries no information about A's cohomology class(es) 0, 1, 2, 3" in p.stderr
-    # A good map: nothing flagged, no warning.
-    assert homap.infer(*mesh_args(example), vtpm=example["vtpm"]).uninformative_columns == []
+    assert "carries no information about column(s) 0, 1, 2, 3" in p.stderr
+    # A good map: nothing flagged, no warning, determined.
+    good = homap.infer(*mesh_args(example), vtpm=example["vtpm"])
+    assert good.uninformative_columns == [] and good.determined and good.confidence["warnings"] == []
 
 
 def test_transfer_loops_maps_classes_by_M_and_matches_cli(example, tmp_path):

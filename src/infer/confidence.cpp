@@ -1,6 +1,5 @@
-// Confidence of an inference: resampled inferences, the fit of each column and the runner-up margin.
-#include <Eigen/Cholesky>
-#include <chrono>
+// Confidence of an inference: resampled inferences and the fit of each column (docs/confidence.md).
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -10,15 +9,18 @@
 
 namespace homap {
 
-AnswerConfidence assess_confidence(const Surface& /*a*/, const Surface& b, const PreparedPair& prepared,
-                                   const InputMap& map, const InferResult& r, const InferOptions& options) {
+std::string to_string(Support s) {
+  return s == Support::Determined ? "determined" : s == Support::Completed ? "completed" : "ambiguous";
+}
+
+AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepared, const InputMap& map,
+                                   const InferResult& r, const InferOptions& options) {
   const Index n = 2 * r.genus;
   const MatchingResult& m = r.matching;
   const Eigen::MatrixXd& G = r.problem.gram;
   const Eigen::MatrixXd& C = r.problem.target;
   AnswerConfidence c;
   c.columns.resize(size_t(n));
-  c.margin = (m.runner_up_objective - m.objective) / m.unit;
   for (Index j = 0; j < n; ++j) {
     const Eigen::VectorXd mj = m.cohomology_map.col(j).cast<double>();
     const Eigen::VectorXd e = C.col(j) - mj;
@@ -31,52 +33,56 @@ AnswerConfidence assess_confidence(const Surface& /*a*/, const Surface& b, const
     quick.threads = 1;
     quick.time_limit = std::min(options.matching.time_limit, 2.0);
     std::vector<int> agree(size_t(n), 0);
+    double spread = 0;
     for (const Eigen::MatrixXcd& z : map.resampled_transports(prepared.potentials_a, r.map_stats.smoothness,
                                                               options.confidence_resamples, options.resample_share,
                                                               0x5EED5EEDull)) {
       const MatchingProblem problem =
           infer_detail::matching_problem(prepared, b, decode_forms(b, z), options.objective, options.metric);
-      const MatrixXi s = solve_symplectic_matching(problem, quick).cohomology_map;
+      const MatrixXi answer = solve_symplectic_matching(problem, quick).cohomology_map;
       for (Index j = 0; j < n; ++j) {
+        agree[size_t(j)] += answer.col(j) == m.cohomology_map.col(j);
         const Eigen::VectorXd e = problem.target.col(j) - C.col(j);
-        c.target_spread += e.dot(G * e) / double(n);
+        spread += e.dot(G * e) / double(n);
       }
       ++c.resamples;
-      for (Index j = 0; j < n; ++j) agree[size_t(j)] += s.col(j) == m.cohomology_map.col(j);
     }
-    for (Index j = 0; j < n && c.resamples > 0; ++j) c.columns[size_t(j)].agreement = double(agree[size_t(j)]) / c.resamples;
     if (c.resamples > 0) {
-      c.target_spread /= c.resamples;
-      // Half-samples scatter about as much around the full estimate as the full estimate scatters around its
-      // expectation, so target_spread estimates σ² = E[eᵀ G e] / n of C's errors e; for Gaussian errors with
-      // covariance (σ² / n)·n G⁻¹ the log-likelihood ratio of answer and runner-up is their gap / (2σ²).
+      for (Index j = 0; j < n; ++j) c.columns[size_t(j)].agreement = double(agree[size_t(j)]) / c.resamples;
+      // Half-samples scatter about as much around the full estimate as it scatters around its expectation.
+      c.target_spread = spread / c.resamples;
       c.evidence = (m.runner_up_objective - m.objective) / (2 * std::max(c.target_spread, 1e-300));
     }
   }
+  c.margin = (m.runner_up_objective - m.objective) / m.unit;
+
   std::vector<int> unstable, loose;
   for (Index j = 0; j < n; ++j) {
     ColumnConfidence& col = c.columns[size_t(j)];
     const bool uninformative = std::find(m.uninformative_columns.begin(), m.uninformative_columns.end(), int(j)) !=
                                m.uninformative_columns.end();
-    col.determined = col.agreement == 1 && col.fit <= kMaxColumnFit && !uninformative;
-    if (col.agreement < 1) unstable.push_back(int(j));
-    if (col.fit > kMaxColumnFit) loose.push_back(int(j));
-    c.determined &= col.determined;
+    if (col.agreement < 1) {
+      col.support = Support::Ambiguous;
+      unstable.push_back(int(j));
+    } else if (col.fit > kMaxColumnFit || uninformative) {
+      col.support = Support::Completed;
+      if (!uninformative) loose.push_back(int(j));
+    }
+    c.support = std::max(c.support, col.support);
   }
   if (!unstable.empty())
     c.warnings.push_back(fmt::format("column(s) {} change when the inference is repeated on random halves of the "
-                                     "correspondences", fmt::join(unstable, ", ")));
+                                     "correspondences: the map does not determine them",
+                                     fmt::join(unstable, ", ")));
   if (!loose.empty())
-    c.warnings.push_back(fmt::format("the transported classes of column(s) {} are far from any integer class (the "
-                                     "map is too degraded there to pin them down)", fmt::join(loose, ", ")));
+    c.warnings.push_back(fmt::format("the transported classes of column(s) {} are far from the answer (the map is too "
+                                     "degraded there); the constraint completed them with the simplest compatible "
+                                     "classes",
+                                     fmt::join(loose, ", ")));
   if (!m.uninformative_columns.empty())
-    c.warnings.push_back(fmt::format("the map carries no information about column(s) {}",
+    c.warnings.push_back(fmt::format("the map carries no information about column(s) {}; the constraint completed "
+                                     "them with the simplest compatible classes",
                                      fmt::join(m.uninformative_columns, ", ")));
-  if (c.margin < kMinMargin) {
-    c.determined = false;
-    c.warnings.push_back(fmt::format("the runner-up is almost as good as the answer (margin {:.2g} lattice units, "
-                                     "needs {:.2g})", c.margin, kMinMargin));
-  }
   return c;
 }
 

@@ -130,7 +130,7 @@ InferResult infer_homology_map(const Surface& a, const Surface& b, const InputMa
   return r;
 }
 
-InferResult infer_homology_map(const Surface& a, const Surface& b, const PreparedPair& prepared,
+InferResult infer_homology_map(const Surface& /*a*/, const Surface& b, const PreparedPair& prepared,
                                const InputMap& map, const InferOptions& options) {
   const auto report = [&](const std::string& stage, double s) {
     if (options.on_stage) options.on_stage(stage, s);
@@ -163,7 +163,7 @@ InferResult infer_homology_map(const Surface& a, const Surface& b, const Prepare
   report("solve", r.timings.solve);
 
   t0 = Clock::now();
-  r.confidence = assess_confidence(a, b, prepared, map, r, options);
+  r.confidence = assess_confidence(b, prepared, map, r, options);
   r.timings.confidence = seconds_since(t0);
   if (r.confidence.resamples > 0) report("confidence", r.timings.confidence);
   r.timings.total = r.timings.basis + r.timings.harmonic + seconds_since(t_start);
@@ -195,8 +195,8 @@ std::string result_json(const InferResult& r, const Surface& a, const Surface& b
   {
     nlohmann::json columns = nlohmann::json::array();
     for (const ColumnConfidence& c : r.confidence.columns)
-      columns.push_back({{"agreement", c.agreement}, {"fit", c.fit}, {"determined", c.determined}});
-    j["confidence"] = {{"determined", r.confidence.determined},
+      columns.push_back({{"agreement", c.agreement}, {"fit", c.fit}, {"support", to_string(c.support)}});
+    j["confidence"] = {{"support", to_string(r.confidence.support)},
                        {"margin", r.confidence.margin},
                        {"resamples", r.confidence.resamples},
                        {"target_spread", r.confidence.target_spread},

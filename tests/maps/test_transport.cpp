@@ -67,6 +67,7 @@ TEST(Transport, IdentityVtpmAndV2vReproduceTheFieldsAndForms) {
   // the fields by O(w) (measured: 1.9e-4 on z, 2.1e-5 on the forms) and loop integrals stay exact.
   TransportOptions exact;
   exact.smoothness_weight = 1e-12;
+  exact.automatic_smoothness = false;
   const std::vector<Loop>& loops = basis.loops;
   for (const TransportOptions& options : {exact, TransportOptions{}}) {
     const bool is_exact = options.smoothness_weight < 1e-9;
@@ -183,6 +184,7 @@ TEST_F(DehnTwist, EveryKindGivesTheSameForms) {
   // the smoothness weight vanishes (with the default weight they differ by O(w), periods stay the same).
   TransportOptions exact;
   exact.smoothness_weight = 1e-12;
+  exact.automatic_smoothness = false;
   SoftMapOptions soft_exact;
   soft_exact.transport = exact;
   for (const TransportOptions& options : {exact, TransportOptions{}}) {
