@@ -6,7 +6,7 @@
 //
 // Usage: bench_robustness [--quick] [--seeds N] [--pairs SUBSTR[,SUBSTR...]] [--kinds noise,outliers,sparsity]
 //                         [--samples N] [--workers N] [--csv FILE] [--data DIR] [--smoothness auto|W]
-//                         [--no-consensus] [--resamples K]
+//                         [--no-consensus] [--no-resample]
 // --quick: 3 seeds and every other level (for development). Default data: ../shared/data/reference.
 #include <algorithm>
 #include <atomic>
@@ -90,7 +90,7 @@ struct Args {
   std::vector<Kind> kinds = {Kind::Noise, Kind::Outliers, Kind::Sparsity};
   std::string csv, data = HOMAP_SHARED_DATA "/reference";
   TransportOptions transport;
-  int resamples = 8;
+  bool resample = true;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -131,8 +131,8 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       a.transport.automatic_smoothness = v == "auto";
       if (v != "auto") a.transport.smoothness_weight = std::stod(v);
-    } else if (k == "--resamples") {
-      a.resamples = std::stoi(value());
+    } else if (k == "--no-resample") {
+      a.resample = false;
     } else if (k == "--no-consensus") {
       a.transport.consensus_weights = false;
     } else {
@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
   InferOptions infer_options;
   infer_options.matching.threads = 1;
   infer_options.matching.time_limit = 10;
-  infer_options.confidence_resamples = args.resamples;
+  infer_options.resample = args.resample;
 
   // Surfaces, bases, dense maps and their answers.
   std::map<std::string, std::pair<std::shared_ptr<Surface>, std::shared_ptr<Surface>>> meshes;

@@ -28,7 +28,7 @@ homap_test(paths     homap_paths homap_io homap_generate)
 homap_test(matching  homap_matching)
 homap_test(maps      homap_maps homap_io homap_generate)
 homap_test(degrade   homap_degrade homap_generate)
-homap_test(infer     homap_infer homap_generate nlohmann_json::nlohmann_json)
+homap_test(infer     homap_infer homap_degrade homap_generate nlohmann_json::nlohmann_json)
 homap_test(report    homap_report homap_generate nlohmann_json::nlohmann_json)
 include(report/browser.cmake)                  # headless-Chromium test of the HTML report
 homap_test(cli       nlohmann_json::nlohmann_json homap_io)

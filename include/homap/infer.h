@@ -64,10 +64,9 @@ struct InferOptions {
   Objective objective = Objective::Alignment;
   FormMetric metric = FormMetric::EdgeSum;
   MatchingOptions matching;
-  /// Resampled inferences for the confidence report (point maps): each on a random share of the
-  /// correspondences, with the smoothness chosen for the full map. 0 switches resampling off.
-  int confidence_resamples = 8;
-  double resample_share = 0.5;
+  /// Resampled inferences for the confidence report (point maps): one without each cross-validation fold of
+  /// the correspondences, with the smoothness chosen for the full map (InputMap::resampled_transports).
+  bool resample = true;
   /// Called after each stage with its name and duration in seconds (for progress output).
   std::function<void(const std::string&, double)> on_stage;
 };

@@ -16,7 +16,6 @@
 // is positive semi-definite.
 #include <Eigen/Core>
 #include <Eigen/Sparse>
-#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,12 +54,11 @@ class InputMap {
   virtual Eigen::MatrixXcd transport(const Eigen::MatrixXcd& fields_on_a, TransportStats& stats) const = 0;
   /// The point correspondences behind a point map (kinds 1–4, 7), for display; null for operator maps.
   virtual const Correspondences* correspondences() const { return nullptr; }
-  /// Point maps: `count` transports of the same fields, each from a random `share` of the correspondences, with
-  /// the smoothness weight `smoothness` (the one transport() chose), for resampling the inference; deterministic
-  /// for a seed. Empty for operator maps.
-  virtual std::vector<Eigen::MatrixXcd> resampled_transports(const Eigen::MatrixXcd& /*fields_on_a*/,
-                                                             double /*smoothness*/, int /*count*/, double /*share*/,
-                                                             std::uint64_t /*seed*/) const {
+  /// Point maps: transports of the same fields from subsets of the correspondences, for resampling the
+  /// inference: the fits without each of the cross-validation folds (each leaves out a third, fixed
+  /// pseudo-random assignment) at the smoothness transport() used, unit-modulus. Free after transport() of the
+  /// same fields with automatic smoothness (the folds were fitted then). Empty for operator maps.
+  virtual std::vector<Eigen::MatrixXcd> resampled_transports(const Eigen::MatrixXcd& /*fields_on_a*/) const {
     return {};
   }
 };

@@ -26,7 +26,7 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
     const Eigen::VectorXd e = C.col(j) - mj;
     c.columns[size_t(j)].fit = std::sqrt(e.dot(G * e) / mj.dot(G * mj));
   }
-  if (options.confidence_resamples > 0) {
+  if (options.resample) {
     MatchingOptions quick = options.matching;
     quick.runner_up = false;
     quick.progress = nullptr;
@@ -34,9 +34,7 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
     quick.time_limit = std::min(options.matching.time_limit, 2.0);
     std::vector<int> agree(size_t(n), 0);
     double spread = 0;
-    for (const Eigen::MatrixXcd& z : map.resampled_transports(prepared.potentials_a, r.map_stats.smoothness,
-                                                              options.confidence_resamples, options.resample_share,
-                                                              0x5EED5EEDull)) {
+    for (const Eigen::MatrixXcd& z : map.resampled_transports(prepared.potentials_a)) {
       const MatchingProblem problem =
           infer_detail::matching_problem(prepared, b, decode_forms(b, z), options.objective, options.metric);
       const MatrixXi answer = solve_symplectic_matching(problem, quick).cohomology_map;
@@ -49,8 +47,9 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
     }
     if (c.resamples > 0) {
       for (Index j = 0; j < n; ++j) c.columns[size_t(j)].agreement = double(agree[size_t(j)]) / c.resamples;
-      // Half-samples scatter about as much around the full estimate as it scatters around its expectation.
-      c.target_spread = spread / c.resamples;
+      // Fits without a third of the data scatter around the full estimate about half as much as it scatters
+      // around its expectation (subsampling without replacement at 2/3: Var(sub − full) = Var(full) (1/f − 1)).
+      c.target_spread = 2 * spread / c.resamples;
       c.evidence = (m.runner_up_objective - m.objective) / (2 * std::max(c.target_spread, 1e-300));
     }
   }
@@ -71,7 +70,7 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
     c.support = std::max(c.support, col.support);
   }
   if (!unstable.empty())
-    c.warnings.push_back(fmt::format("column(s) {} change when the inference is repeated on random halves of the "
+    c.warnings.push_back(fmt::format("column(s) {} change when the inference is repeated without a third of the "
                                      "correspondences: the map does not determine them",
                                      fmt::join(unstable, ", ")));
   if (!loose.empty())

@@ -25,6 +25,12 @@ int fold_of(Index i) {
 
 }  // namespace
 
+std::vector<Eigen::VectorXd> fold_weights(const Eigen::VectorXd& weights) {
+  std::vector<Eigen::VectorXd> train(kFolds, weights);
+  for (Index i = 0; i < Index(weights.size()); ++i) train[size_t(fold_of(i))][i] = 0;
+  return train;
+}
+
 SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen::VectorXd& weights,
                                             const Eigen::MatrixXcd& data) {
   const SparseMatrix& P_b = fits.evaluation();
@@ -32,14 +38,15 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
   constexpr int kGrid = int(std::size(kSmoothnessGrid));
   SmoothnessChoice choice;
   if (n < kFolds) return choice;
-  std::vector<Eigen::VectorXd> train(kFolds, weights);
-  for (Index i = 0; i < n; ++i) train[size_t(fold_of(i))][i] = 0;
+  const std::vector<Eigen::VectorXd> train = fold_weights(weights);
   std::vector<double> scores(kGrid, std::numeric_limits<double>::quiet_NaN());
+  std::vector<std::vector<Eigen::MatrixXcd>> fold_fits(kGrid);
   const auto score_of = [&](int g) {
     if (!std::isnan(scores[size_t(g)])) return scores[size_t(g)];
     double score = 0, total = 0;
     for (int f = 0; f < kFolds; ++f) {
-      const Eigen::MatrixXcd predicted = P_b * fits.fit(train[size_t(f)], kSmoothnessGrid[g], data);
+      fold_fits[size_t(g)].push_back(fits.fit(train[size_t(f)], kSmoothnessGrid[g], data));
+      const Eigen::MatrixXcd predicted = P_b * fold_fits[size_t(g)].back();
       for (Index i = 0; i < n; ++i) {
         if (fold_of(i) != f) continue;
         for (Index j = 0; j < Index(data.cols()); ++j) {
@@ -57,6 +64,7 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
     while (best + step >= 0 && best + step < kGrid && score_of(best + step) > score_of(best)) best += step;
   choice.weight = kSmoothnessGrid[best];
   choice.score = score_of(best);
+  choice.fold_fits = std::move(fold_fits[size_t(best)]);
   for (double s : scores) choice.evaluated += !std::isnan(s);
   return choice;
 }

@@ -148,13 +148,19 @@ class CorrespondenceMap final : public InputMap {
     }
     fits_ = std::make_unique<WeightedFit>(evaluation_matrix(b, pairs.on_b, "B"), smoothness_term(b, 1.0));
     stats_.smoothness = options.smoothness_weight;
+    chosen_smoothness_ = options.smoothness_weight;
   }
 
   Eigen::MatrixXcd transport(const Eigen::MatrixXcd& fields_on_a, TransportStats& stats) const override {
     check_fields(n_a_, fields_on_a, stats_.kind);
     stats = stats_;
     const Eigen::MatrixXcd data = P_a_ * fields_on_a;
-    if (options_.automatic_smoothness) stats.smoothness = cross_validated_smoothness(*fits_, weights_, data).weight;
+    if (options_.automatic_smoothness) {
+      SmoothnessChoice choice = cross_validated_smoothness(*fits_, weights_, data);
+      stats.smoothness = choice.weight;
+      folds_ = {fields_on_a, std::move(choice.fold_fits)};
+    }
+    chosen_smoothness_ = stats.smoothness;
     Eigen::MatrixXcd z = fits_->fit(weights_, stats.smoothness, data);
     stats.near_zero = normalize_to_unit(z, options_.near_zero_modulus);
     return z;
@@ -162,27 +168,16 @@ class CorrespondenceMap final : public InputMap {
 
   const Correspondences* correspondences() const override { return &pairs_; }
 
-  std::vector<Eigen::MatrixXcd> resampled_transports(const Eigen::MatrixXcd& fields_on_a, double smoothness,
-                                                     int count, double share, std::uint64_t seed) const override {
+  std::vector<Eigen::MatrixXcd> resampled_transports(const Eigen::MatrixXcd& fields_on_a) const override {
     check_fields(n_a_, fields_on_a, stats_.kind);
-    const Eigen::MatrixXcd data = P_a_ * fields_on_a;
-    const Index n = Index(pairs_.on_a.size());
-    std::vector<Eigen::MatrixXcd> out;
-    std::uint64_t state = seed;
-    for (int k = 0; k < count; ++k) {
-      // Each correspondence is kept with probability `share` (SplitMix64): the subset keeps the matrices' pattern.
-      Eigen::VectorXd c = weights_;
-      for (Index i = 0; i < n; ++i) {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        if (double((z ^ (z >> 31)) >> 11) * 0x1.0p-53 >= share) c[i] = 0;
-      }
-      if (c.maxCoeff() <= 0) continue;
-      Eigen::MatrixXcd z = fits_->fit(c, smoothness, data);
-      normalize_to_unit(z, options_.near_zero_modulus);
-      out.push_back(std::move(z));
+    if (folds_.fields.size() != fields_on_a.size() || folds_.fields != fields_on_a) {
+      const Eigen::MatrixXcd data = P_a_ * fields_on_a;
+      folds_ = {fields_on_a, {}};
+      for (const Eigen::VectorXd& c : fold_weights(weights_))
+        folds_.fits.push_back(fits_->fit(c, chosen_smoothness_, data));
     }
+    std::vector<Eigen::MatrixXcd> out = folds_.fits;
+    for (Eigen::MatrixXcd& z : out) normalize_to_unit(z, options_.near_zero_modulus);
     return out;
   }
 
@@ -194,6 +189,13 @@ class CorrespondenceMap final : public InputMap {
   SparseMatrix P_a_;
   Eigen::VectorXd weights_;  // consensus weights c_i
   std::unique_ptr<WeightedFit> fits_;
+  // The fold fits of the last fields transported (cross-validation computes them anyway).
+  struct Folds {
+    Eigen::MatrixXcd fields;
+    std::vector<Eigen::MatrixXcd> fits;
+  };
+  mutable Folds folds_;
+  mutable double chosen_smoothness_ = 0;
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // Shared pieces of the transports (private to the maps stage).
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "homap/maps.h"
@@ -44,10 +45,14 @@ class WeightedFit;
 /// The weight w of kSmoothnessGrid whose fits (with the fold's weights c set to 0) best predict the held-out
 /// values d_i: 3 folds, score = c-weighted mean of Re(conj(ẑ_i / |ẑ_i|) d_i), the grid climbed from its middle
 /// toward higher scores. data = d (one row per correspondence).
+/// The weights of the cross-validation folds: `weights` with each fold's correspondences set to 0.
+std::vector<Eigen::VectorXd> fold_weights(const Eigen::VectorXd& weights);
+
 struct SmoothnessChoice {
   double weight = 1e-3;
   double score = 0;
   int evaluated = 0;  ///< grid weights scored
+  std::vector<Eigen::MatrixXcd> fold_fits;  ///< the fits without each fold at the chosen weight (unnormalized)
 };
 SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen::VectorXd& weights,
                                             const Eigen::MatrixXcd& data);

@@ -1,0 +1,62 @@
+"""homap.degrade and `homap degrade`: the same samples for the same seed, the invariants of each degradation, the
+answer of a moderately degraded map, and bad arguments."""
+import numpy as np
+import pytest
+
+import homap
+from conftest import read_vtpm_arrays, run_cli
+
+
+def mesh_args(ex):
+    return ex["VA"], ex["FA"], ex["VB"], ex["FB"]
+
+
+def read_samples(path):
+    x = np.loadtxt(path, comments="#").reshape(-1, 6)
+    bary = lambda u, v: np.stack([1 - u - v, u, v], axis=1)
+    return x[:, 0].astype(int), bary(x[:, 1], x[:, 2]), x[:, 3].astype(int), bary(x[:, 4], x[:, 5])
+
+
+def test_python_and_cli_give_the_same_samples(example, tmp_path):
+    out = tmp_path / "d.samples"
+    p = run_cli("degrade", example["A"], example["B"], "--vtpm", example["vtpm"], "--samples", 500, "--keep", 300,
+                "--outliers", 0.25, "--noise", 0.03, "--seed", 7, "-o", out)
+    assert p.returncode == 0, p.stderr
+    cli = read_samples(out)
+    py = homap.degrade(*mesh_args(example), vtpm=example["vtpm"], n=500, keep=300, outliers=0.25, noise=0.03, seed=7)
+    assert len(py[0]) == 300
+    for a, b in zip(cli, py):
+        np.testing.assert_allclose(a, b, atol=1e-15)
+
+
+def test_outliers_permute_the_images(example):
+    face_b, bary = read_vtpm_arrays(example["vtpm"], example["FB"])
+    clean = homap.degrade(*mesh_args(example), vtpm=(face_b, bary), n=400, seed=3)
+    bad = homap.degrade(*mesh_args(example), vtpm=(face_b, bary), n=400, outliers=0.5, seed=3)
+    np.testing.assert_array_equal(clean[0], bad[0])  # A's side untouched
+    moved = (clean[2] != bad[2]) | (np.abs(clean[3] - bad[3]).max(axis=1) > 0)
+    assert moved.sum() == 200
+    key = lambda f, w: sorted(zip(f.tolist(), map(tuple, np.round(w, 12).tolist())))
+    assert key(clean[2], clean[3]) == key(bad[2], bad[3])  # same multiset of images
+
+
+@pytest.mark.parametrize("outliers, noise", [(0.4, 0.0), (0.0, 0.03)])
+def test_moderately_degraded_map_keeps_the_answer(example, outliers, noise):
+    samples = homap.degrade(*mesh_args(example), vtpm=example["vtpm"], outliers=outliers, noise=noise, seed=1)
+    r = homap.infer(*mesh_args(example), samples=samples)
+    assert r.homology_map.tolist() == example["cli"]["homology_map"]
+    assert r.determined
+    assert abs(r.map["inlier_share"] - (1 - outliers)) < 0.1
+
+
+def test_bad_arguments(example):
+    with pytest.raises(ValueError, match="outliers"):
+        homap.degrade(*mesh_args(example), vtpm=example["vtpm"], outliers=1.5)
+    with pytest.raises(ValueError, match="noise"):
+        homap.degrade(*mesh_args(example), vtpm=example["vtpm"], noise=-0.1)
+    with pytest.raises(ValueError, match="exactly one"):
+        homap.degrade(*mesh_args(example), vtpm=example["vtpm"], v2v=np.zeros(len(example["VA"]), int))
+    with pytest.raises(ValueError, match="n:"):
+        homap.degrade(*mesh_args(example), vtpm=example["vtpm"], n=0)
+    p = run_cli("degrade", example["A"], example["B"], "-o", "/tmp/never-written.samples")
+    assert p.returncode == 2 and "exactly one map to degrade" in p.stderr

@@ -1,0 +1,134 @@
+// Degraded maps (Fig. 12): the robust transport keeps the answer, and the confidence report never calls a wrong
+// answer determined. On the paper's data (skipped when ../shared/data is absent) and on a synthetic torus.
+#include <gtest/gtest.h>
+
+#include "homap/degrade.h"
+#include "homap/infer.h"
+#include "homap/io.h"
+#include "homap/maps.h"
+#include "maps/transport.h"
+#include "test_meshes.h"
+
+using namespace homap;
+
+namespace {
+
+const std::string kRef = "reference/";
+
+struct Pair {
+  Surface a, b;
+  PreparedPair prepared;
+  Correspondences dense;
+  MatrixXi truth;
+};
+
+// The double torus with its handle-twist map: the twist is the first thing noise destroys.
+const Pair& handle_twist() {
+  static const Pair p = [] {
+    Surface a = read_surface(test::shared_data(kRef + "double_torus_round_iso.obj"));
+    Surface b = read_surface(test::shared_data(kRef + "double_torus_blocky.obj"));
+    PreparedPair prepared = prepare_pair(a, b);
+    const auto map = vtpm_map(a, b, test::shared_data(kRef + "double_torus_round_iso_on_blocky_handle_twist.vtpm"));
+    Correspondences dense = *map->correspondences();
+    MatrixXi truth = infer_homology_map(a, b, prepared, *map).matching.homology_map;
+    return Pair{std::move(a), std::move(b), std::move(prepared), std::move(dense), std::move(truth)};
+  }();
+  return p;
+}
+
+InferResult degraded(const Pair& p, DegradeOptions o) {
+  const auto map = make_correspondence_map(p.a, p.b, degrade_correspondences(p.a, p.b, p.dense, o), "samples");
+  return infer_homology_map(p.a, p.b, p.prepared, *map);
+}
+
+}  // namespace
+
+TEST(Robustness, ModeratelyDegradedHandleTwistKeepsTheTwist) {
+  HOMAP_REQUIRE_SHARED(path, kRef + "double_torus_round_iso_on_blocky_handle_twist.vtpm");
+  const Pair& p = handle_twist();
+  for (std::uint64_t seed : {1, 2, 3}) {
+    DegradeOptions outliers;
+    outliers.outliers = 0.6;
+    outliers.seed = seed;
+    const InferResult r = degraded(p, outliers);
+    EXPECT_EQ(r.matching.homology_map, p.truth) << "60 % outliers, seed " << seed;
+    EXPECT_TRUE(r.confidence.determined()) << "60 % outliers, seed " << seed;
+    EXPECT_LT(r.map_stats.inlier_share, 0.5);
+    EXPECT_GT(r.map_stats.inlier_share, 0.3);
+
+    DegradeOptions noise;
+    noise.noise = 0.06;
+    noise.seed = seed;
+    EXPECT_EQ(degraded(p, noise).matching.homology_map, p.truth) << "6 % noise, seed " << seed;
+
+    DegradeOptions sparse;
+    sparse.keep = 150;
+    sparse.seed = seed;
+    EXPECT_EQ(degraded(p, sparse).matching.homology_map, p.truth) << "150 samples, seed " << seed;
+  }
+}
+
+TEST(Robustness, WrongAnswersAreNeverReportedAsDetermined) {
+  HOMAP_REQUIRE_SHARED(path, kRef + "double_torus_round_iso_on_blocky_handle_twist.vtpm");
+  const Pair& p = handle_twist();
+  int wrong = 0;
+  // 16 % noise: displacements near 0.38 of the twisted tube's circumference, where the samples' phases around
+  // the tube average out (docs/robustness.md); hopeless: 90 % outliers and 40 % noise together.
+  for (std::uint64_t seed : {1, 2, 3}) {
+    DegradeOptions dead_zone;
+    dead_zone.noise = 0.16;
+    dead_zone.seed = seed;
+    DegradeOptions hopeless;
+    hopeless.outliers = 0.9;
+    hopeless.noise = 0.4;
+    hopeless.seed = seed;
+    for (const DegradeOptions& o : {dead_zone, hopeless}) {
+      const InferResult r = degraded(p, o);
+      EXPECT_FALSE(r.confidence.determined()) << "noise " << o.noise << ", outliers " << o.outliers;
+      EXPECT_FALSE(r.confidence.warnings.empty());
+      wrong += r.matching.homology_map != p.truth;
+    }
+  }
+  EXPECT_GT(wrong, 0);  // the cases really are beyond what the map determines
+}
+
+TEST(Robustness, CrossValidationSmoothsNoiseAndInterpolatesSparseSamples) {
+  HOMAP_REQUIRE_SHARED(path, kRef + "double_torus_round_iso_on_blocky_handle_twist.vtpm");
+  const Pair& p = handle_twist();
+  DegradeOptions noisy;
+  noisy.noise = 0.2;
+  DegradeOptions sparse;
+  sparse.keep = 24;
+  const double w_noisy = degraded(p, noisy).map_stats.smoothness, w_sparse = degraded(p, sparse).map_stats.smoothness;
+  EXPECT_GE(w_noisy, 1.0);
+  EXPECT_LE(w_sparse, 0.1);
+}
+
+TEST(Robustness, ConsensusWeightsSeparatePermutedImagesOnASyntheticTorus) {
+  // Identity map of a torus onto itself, 2000 samples, 70 % of the images permuted: the consistent 30 % keep
+  // weight ~1, the permuted ones lose it, and the fitted inlier share is 0.3.
+  const Surface t = test::grid_torus(80, 40);
+  Correspondences dense;
+  for (Index v = 0; v < t.num_vertices(); ++v) dense.on_a.push_back(vertex_point(t, v)), dense.on_b.push_back(vertex_point(t, v));
+  DegradeOptions o;
+  o.samples = 2000;
+  o.outliers = 0.7;
+  o.seed = 9;
+  const Correspondences c = degrade_correspondences(t, t, dense, o);
+  const maps_detail::ConsensusWeights w = maps_detail::consensus_weights(t, t, c);
+  EXPECT_NEAR(w.inlier_share, 0.3, 0.03);
+  double in = 0, out = 0;
+  int n_in = 0, n_out = 0;
+  for (size_t i = 0; i < c.on_a.size(); ++i) {
+    const bool consistent = c.on_a[i].face == c.on_b[i].face && c.on_a[i].u == c.on_b[i].u && c.on_a[i].v == c.on_b[i].v;
+    (consistent ? in : out) += w.weights[i];
+    (consistent ? n_in : n_out) += 1;
+  }
+  EXPECT_EQ(n_in, 600);
+  EXPECT_GT(in / n_in, 0.9);
+  EXPECT_LT(out / n_out, 0.05);
+  // Without outliers nothing is down-weighted.
+  o.outliers = 0;
+  const maps_detail::ConsensusWeights clean = maps_detail::consensus_weights(t, t, degrade_correspondences(t, t, dense, o));
+  EXPECT_GT(clean.inlier_share, 0.97);
+}
