@@ -146,7 +146,7 @@ int run_infer(const InferArgs& o) {
     }
   };
   options.on_stage = [&](const std::string& stage, double seconds) {
-    log(1, fmt::format("[{}]{:>{}}{:.3f} s", stage, "", 10 - int(stage.size()), seconds));
+    log(1, fmt::format("[{}]{:>{}}{:.3f} s", stage, "", std::max(1, 10 - int(stage.size())), seconds));
   };
 
   auto t0 = std::chrono::steady_clock::now();
