@@ -124,6 +124,30 @@ std::vector<std::vector<Index>> read_loops(const json& r, const std::string& key
   return out;
 }
 
+/// The viewer reads support, columns[j].{support, agreement, fit} and warnings.
+void validate_confidence(const json& c, size_t n, const std::string& where) {
+  if (!c.is_object() || !c.contains("support") || !c["support"].is_string())
+    throw InputError(where + ": expected an object with a string \"support\"");
+  if (c.contains("columns")) {
+    const json& cols = c["columns"];
+    if (!cols.is_array() || cols.size() != n)
+      throw InputError(where + ".columns: expected an array of " + std::to_string(n) + " objects");
+    for (size_t j = 0; j < n; ++j) {
+      const json& col = cols[j];
+      const auto number_or_null = [&](const char* k) { return col.contains(k) && (col[k].is_number() || col[k].is_null()); };
+      if (!col.is_object() || !col.contains("support") || !col["support"].is_string() || !number_or_null("agreement") ||
+          !number_or_null("fit"))
+        throw InputError(where + ".columns[" + std::to_string(j) +
+                         "]: expected {\"support\": string, \"agreement\": number, \"fit\": number}");
+    }
+  }
+  if (c.contains("warnings")) {
+    if (!c["warnings"].is_array()) throw InputError(where + ".warnings: expected an array of strings");
+    for (const json& w : c["warnings"])
+      if (!w.is_string()) throw InputError(where + ".warnings: expected an array of strings");
+  }
+}
+
 /// Checks that the result fits the meshes; every optional key that is present must have the documented type.
 void validate(const ReportInputs& in) {
   const std::string& src = in.result_source;
@@ -155,6 +179,7 @@ void validate(const ReportInputs& in) {
       throw InputError(key_path(src, "runner_up") + ": expected null or {\"cohomology_map\", \"objective\"}");
     require_matrix(ru, "cohomology_map", n, true, src + ": runner_up");
   }
+  if (r.contains("confidence")) validate_confidence(r["confidence"], n, key_path(src, "confidence"));
   for (const char* key : {"timings", "map", "settings"})
     if (r.contains(key) && !r[key].is_object()) throw InputError(key_path(src, key) + ": expected an object");
   read_loops(r, "basis_a", n, *in.a, src);

@@ -80,6 +80,9 @@ function handMadeCase() {
     basis_a: basis.basis, basis_b: basis.basis, unconstrained_cohomology_map: C,
     objective: 0.0042, lower_bound: 0.0042, status: 'optimal',
     runner_up: { cohomology_map: I.map((row, i) => row.map((x, j) => x + (i === 0 && j === 1 ? 1 : 0))), objective: 2.75 },
+    confidence: { support: 'completed', resamples: 3, margin: 1.5, target_spread: 0.01, evidence: 40,
+      columns: I.map((_, j) => ({ agreement: 1, fit: j === 1 ? 0.8 : 0.05, support: j === 1 ? 'completed' : 'determined' })),
+      warnings: ['column 1: the map carries little information about this class'] },
     map: { kind: 'v2v', samples: 4000, clamped: 0 },
     timings: { load: 0.01, basis: 0.02, harmonic: 0.03, transport: 0.04, solve: 0.001, total: 0.1 },
   };
@@ -182,6 +185,16 @@ async function testReport(browser, c) {
     check(Math.abs(Number(solver['runner_up objective']) - c.result.runner_up.objective) <= 1e-5 * Math.max(1, c.result.runner_up.objective), `panel runner-up objective ${solver['runner_up objective']}`);
     const r = await tableOf('matrix-runner_up');
     check(r && equalMatrix(r.map((row) => row.map((x) => Number(x.text))), c.result.runner_up.cohomology_map), 'panel runner-up matrix = result.json');
+  }
+  if (c.result.confidence) {
+    const cf = await page.evaluate(() => ({
+      support: document.getElementById('confidence-support')?.textContent,
+      columns: [...document.querySelectorAll('#confidence-columns td[data-key=support]')].map((td) => td.textContent),
+      warnings: document.querySelectorAll('.confidence-warning').length }));
+    check(cf.support === c.result.confidence.support, `panel confidence ${cf.support}`);
+    check(JSON.stringify(cf.columns) === JSON.stringify(c.result.confidence.columns.map((x) => x.support)),
+      `panel confidence per column ${cf.columns.join(' ')}`);
+    check(cf.warnings === c.result.confidence.warnings.length, `panel confidence warnings (${cf.warnings})`);
   }
   const timings = await page.evaluate(() => document.querySelectorAll('#timings tr').length);
   check(timings === Object.keys(c.result.timings).length, `panel timings (${timings} rows)`);

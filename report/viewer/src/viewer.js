@@ -51,7 +51,7 @@ const baseName = (p) => String(p || '').split(/[\\/]/).pop();
 const rgb = (j) => meta.palette[j] || [0, 0, 0];
 const cssColor = (j) => `rgb(${rgb(j).join(',')})`;
 const swatch = (j, dashed) => h('span', { class: 'swatch' + (dashed ? ' dashed' : ''), style: { background: cssColor(j) } });
-const sub = (s, i) => [s, h('sub', {}, String(i + 1))];
+const sub = (s, i) => [s, h('sub', {}, String(i))];  // 0-based, as in result.json and the files
 
 function formatNumber(x, digits = 4) {
   if (typeof x !== 'number') return String(x);
@@ -413,6 +413,17 @@ if ('runner_up' in result) {
   } else {
     panel.append(h('h2', {}, 'Runner-up'), h('div', { class: 'note', id: 'runner-up-none' }, 'none within the searched gap'));
   }
+}
+if (result.confidence) {
+  const cf = result.confidence;
+  panel.append(h('h2', {}, 'Confidence: ', h('span', { id: 'confidence-support', class: cf.support === 'determined' ? 'status-optimal' : 'status-other' }, cf.support)));
+  if (cf.columns) {
+    panel.append(h('table', { class: 'kv', id: 'confidence-columns' },
+      h('tr', {}, h('th', {}, 'column'), h('th', {}, 'support'), h('th', {}, 'agreement'), h('th', {}, 'fit')),
+      cf.columns.map((c, j) => h('tr', {}, h('td', {}, plainLabel('\u03b1')(j)), h('td', { 'data-key': 'support' }, c.support),
+        h('td', { class: 'mono' }, formatNumber(c.agreement, 3)), h('td', { class: 'mono' }, formatNumber(c.fit, 3))))));
+  }
+  for (const w of cf.warnings ?? []) panel.append(h('div', { class: 'note confidence-warning' }, w));
 }
 if (result.map) panel.append(h('h2', {}, 'Map'), kvTable('map', Object.entries(result.map)));
 if (result.timings) panel.append(h('h2', {}, 'Timings (s)'), kvTable('timings', Object.entries(result.timings)));
