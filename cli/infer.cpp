@@ -22,10 +22,10 @@ namespace {
 
 struct InferArgs {
   std::string mesh_a, mesh_b, output, report;
-  std::string vtpm, v2v, samples, softmap, fmap, landmark_pairs;
+  std::string vtpm, v2v, p2p_21, samples, softmap, fmap, landmark_pairs;
   std::vector<std::string> landmarks, fmap_bases, align_landmarks;
   int fmap_eigen = 0;
-  bool project = false, fmap_transposed = false, softmap_transposed = false, align_scale = false;
+  bool project = false, fmap_transposed = false, softmap_transposed = false, align_scale = false, align_rigid = false;
   Index root_a = -1, root_b = -1;
   std::string loops_a, loops_b;
   std::string objective = "alignment", metric = "edges";
@@ -51,10 +51,10 @@ std::string format_matrix(const MatrixXi& m, const std::string& indent) {
 
 // Usage errors about the map source, checked before any mesh is read.
 void check_map_source(const InferArgs& o) {
-  const int sources = !o.vtpm.empty() + !o.v2v.empty() + !o.landmarks.empty() + !o.landmark_pairs.empty() +
+  const int sources = !o.vtpm.empty() + !o.v2v.empty() + !o.p2p_21.empty() + !o.landmarks.empty() + !o.landmark_pairs.empty() +
                       !o.samples.empty() + !o.fmap.empty() + !o.softmap.empty() + o.project;
   if (sources != 1)
-    throw InputError(fmt::format("exactly one map source is needed (--vtpm, --v2v, --landmarks, --landmark-pairs, "
+    throw InputError(fmt::format("exactly one map source is needed (--vtpm, --v2v, --p2p-21, --landmarks, --landmark-pairs, "
                                  "--samples, --fmap, --softmap or --project); {} given",
                                  sources));
   if (!o.fmap.empty() && o.fmap_bases.empty() && o.fmap_eigen <= 0)
@@ -63,11 +63,13 @@ void check_map_source(const InferArgs& o) {
     throw InputError("--fmap takes either --fmap-bases or --fmap-eigen, not both");
   if (!o.align_landmarks.empty() && !o.project) throw InputError("--align-landmarks goes with --project");
   if (o.align_scale && o.align_landmarks.empty()) throw InputError("--align-scale goes with --align-landmarks");
+  if (o.align_rigid && o.align_landmarks.empty()) throw InputError("--align-rigid goes with --align-landmarks");
+  if (o.align_rigid && o.align_scale) throw InputError("--align-rigid and --align-scale exclude each other");
 }
 
 // Every output location, before the first stage: a bad path must not cost the whole run, nor overwrite an input.
 void check_outputs(const InferArgs& o) {
-  std::vector<std::string> inputs = {o.mesh_a, o.mesh_b, o.vtpm, o.v2v, o.samples, o.softmap, o.fmap,
+  std::vector<std::string> inputs = {o.mesh_a, o.mesh_b, o.vtpm, o.v2v, o.p2p_21, o.samples, o.softmap, o.fmap,
                                      o.landmark_pairs, o.loops_a, o.loops_b};
   for (const auto* list : {&o.landmarks, &o.fmap_bases, &o.align_landmarks})
     inputs.insert(inputs.end(), list->begin(), list->end());
@@ -81,6 +83,7 @@ std::unique_ptr<InputMap> make_map(const InferArgs& o, const Surface& a, const S
   if (!transport.automatic_smoothness) transport.smoothness_weight = std::stod(o.smoothness);
   if (!o.vtpm.empty()) return vtpm_map(a, b, o.vtpm, transport);
   if (!o.v2v.empty()) return v2v_map(a, b, o.v2v, transport);
+  if (!o.p2p_21.empty()) return p2p_21_map(a, b, o.p2p_21, transport);
   if (!o.landmarks.empty()) return landmark_map(a, b, o.landmarks[0], o.landmarks[1], transport);
   if (!o.landmark_pairs.empty()) return landmark_map(a, b, o.landmark_pairs, transport);
   if (!o.samples.empty()) return samples_map(a, b, o.samples, transport);
@@ -105,7 +108,7 @@ std::unique_ptr<InputMap> make_map(const InferArgs& o, const Surface& a, const S
   }
   ProjectionOptions options;
   options.transport = transport;
-  options.with_scale = o.align_scale;
+  options.scale = o.align_scale ? AlignScale::Similarity : o.align_rigid ? AlignScale::Rigid : AlignScale::Auto;
   if (!o.align_landmarks.empty()) options.align_with = read_landmarks(o.align_landmarks[0], o.align_landmarks[1], a, b);
   return projection_map(a, b, options);
 }
@@ -161,8 +164,14 @@ int run_infer(const InferArgs& o) {
   log(1, fmt::format("[result]    status {}, objective {:.6g}, lower bound {:.6g}, nodes {}",
                      to_string(r.matching.status), r.matching.objective, r.matching.lower_bound, r.matching.nodes));
   if (r.matching.runner_up)
-    log(1, fmt::format("            runner-up objective {:.6g} ({:.3g}x the optimum)", r.matching.runner_up_objective,
-                       r.matching.runner_up_objective / std::max(r.matching.objective, 1e-300)));
+    log(1, fmt::format("            runner-up objective {:.6g} ({:.3g}x the optimum), differs in column(s) {}",
+                       r.matching.runner_up_objective,
+                       r.matching.runner_up_objective / std::max(r.matching.objective, 1e-300),
+                       fmt::join(r.matching.runner_up_differing_columns, ", ")));
+  if (const auto& al = r.map_stats.alignment)
+    log(1, fmt::format("[align]     {} ({}), scale {:.4g}, rms residual {:.4g} (rigid {:.4g}, similarity {:.4g})",
+                       al->model, al->chosen_automatically ? "chosen by residual" : "as requested", al->scale,
+                       al->rms_residual, al->rigid_rms, al->similarity_rms));
   {
     std::string columns;
     for (const ColumnConfidence& c : r.confidence.columns) columns += " " + to_string(c.support);
@@ -230,6 +239,8 @@ const Registration registration{Command{
       g->add_option("--vtpm", o->vtpm, "vertex-to-point map A -> B (.vtpm)")->check(CLI::ExistingFile);
       g->add_option("--v2v", o->v2v, "vertex-to-vertex map: one B vertex (or -1) per line per A vertex")
           ->check(CLI::ExistingFile);
+      g->add_option("--p2p-21", o->p2p_21, "the other direction (pyFM's p2p_21): one A vertex (or -1) per line per B vertex")
+          ->check(CLI::ExistingFile);
       g->add_option("--landmarks", o->landmarks, "paired landmark files on A and B (.pinned or .vts)")
           ->expected(2)
           ->check(CLI::ExistingFile);
@@ -251,7 +262,9 @@ const Registration registration{Command{
       sub.add_option("--align-landmarks", o->align_landmarks, "with --project: rigid alignment from landmarks")
           ->expected(2)
           ->check(CLI::ExistingFile);
-      sub.add_flag("--align-scale", o->align_scale, "with --align-landmarks: also fit a uniform scale");
+      sub.add_flag("--align-scale", o->align_scale,
+                   "with --align-landmarks: always fit a uniform scale (default: when it pays, see docs/maps.md)");
+      sub.add_flag("--align-rigid", o->align_rigid, "with --align-landmarks: never fit a scale");
       sub.add_option("--root-a", o->root_a, "root vertex of A's tree-cotree basis (default: nearest the centroid)")
           ->check(CLI::Range(0, std::numeric_limits<Index>::max()));
       sub.add_option("--root-b", o->root_b, "root vertex of B's tree-cotree basis")

@@ -105,7 +105,10 @@ int run(const SolveArgs& args) {
   out["status"] = to_string(r.status);
   out["nodes"] = r.nodes;
   if (r.runner_up)
-    out["runner_up"] = json{{"cohomology_map", to_json(*r.runner_up)}, {"objective", r.runner_up_objective}};
+    out["runner_up"] = json{{"cohomology_map", to_json(*r.runner_up)},
+                            {"homology_map", to_json(*r.runner_up_homology_map)},
+                            {"objective", r.runner_up_objective},
+                            {"differing_columns", r.runner_up_differing_columns}};
   else
     out["runner_up"] = nullptr;
   out["uninformative_columns"] = r.uninformative_columns;

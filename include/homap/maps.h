@@ -33,6 +33,17 @@ struct SurfacePoint {
   double u = 0, v = 0;
 };
 
+/// Projection maps: the alignment applied to A before projecting (x ↦ s·R·x + t).
+struct AlignmentStats {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  double scale = 1;
+  double rms_residual = 0;                  ///< of the aligned pairs
+  double rigid_rms = 0, similarity_rms = 0; ///< both candidates' residuals
+  std::string model;                        ///< "rigid" or "similarity"
+  bool chosen_automatically = true;
+};
+
 /// Statistics a map reports about itself and its transport.
 struct TransportStats {
   std::string kind;                ///< "vtpm", "v2v", "landmarks", "samples", "fmap", "softmap", "projection"
@@ -42,6 +53,7 @@ struct TransportStats {
   Index near_zero = 0;             ///< B vertices whose transported value had near-zero modulus
   double smoothness = 0;           ///< smoothness weight w used (chosen by cross-validation when automatic)
   double inlier_share = 1;         ///< point maps: fitted share of correspondences consistent with their neighbours
+  std::optional<AlignmentStats> alignment;  ///< projection maps with an alignment
 };
 
 struct Correspondences;
@@ -52,6 +64,8 @@ class InputMap {
   /// Transports k complex fields on A (|V_A| x k) to unit-modulus fields on B (|V_B| x k). Vertices where the
   /// transported value has near-zero modulus are left at 0 and counted in stats.near_zero.
   virtual Eigen::MatrixXcd transport(const Eigen::MatrixXcd& fields_on_a, TransportStats& stats) const = 0;
+  /// TransportStats::kind: vtpm, v2v, landmarks, samples, fmap, softmap or projection.
+  virtual std::string kind() const = 0;
   /// The point correspondences behind a point map (kinds 1–4, 7), for display; null for operator maps.
   virtual const Correspondences* correspondences() const { return nullptr; }
   /// Point maps: transports of the same fields from subsets of the correspondences, for resampling the
@@ -129,6 +143,12 @@ std::unique_ptr<InputMap> vtpm_map(const Surface& a, const Surface& b, const std
 std::vector<Index> read_v2v(const std::string& path, const Surface& a, const Surface& b);
 std::unique_ptr<InputMap> v2v_map(const Surface& a, const Surface& b, const std::string& path,
                                   const TransportOptions& options = {});
+/// The other direction, as pyFM's point maps `p2p_21` (mesh 1 = A): one vertex of A per line, one line per vertex
+/// of B; -1 = none. Transported as the correspondences (p2p_21[v], v) of every vertex v of B.
+std::vector<Index> read_p2p_21(const std::string& path, const Surface& a, const Surface& b);
+Correspondences p2p_21_correspondences(const Surface& a, const Surface& b, const std::vector<Index>& source_of_b);
+std::unique_ptr<InputMap> p2p_21_map(const Surface& a, const Surface& b, const std::string& path,
+                                     const TransportOptions& options = {});
 
 // ---- 3. Landmarks --------------------------------------------------------------------------------------------
 
@@ -220,10 +240,23 @@ RigidTransform rigid_alignment(const Surface& a, const Surface& b, const Corresp
 /// Exact closest point on B's triangles for every row of `points` (Embree BVH point queries).
 std::vector<SurfacePoint> closest_points(const Surface& b, const MatrixX3d& points);
 
+/// Whether the alignment fits a uniform scale. Auto: both fits, the similarity kept when its residual drop pays
+/// for the extra parameter (Akaike: 3k·ln(RSS_rigid / RSS_similarity) > 2 for k pairs), so shapes of different
+/// sizes are scaled and same-sized ones are not.
+enum class AlignScale { Auto, Rigid, Similarity };
+
+/// The alignment chosen (auto) or given, with both candidates' residuals.
+struct AlignmentChoice {
+  RigidTransform transform;
+  bool scaled = false;
+  double rigid_rms = 0, similarity_rms = 0;
+};
+AlignmentChoice choose_alignment(const Surface& a, const Surface& b, const Correspondences& pairs, AlignScale scale);
+
 struct ProjectionOptions {
   /// Pairs to align A to B first (e.g. read_landmarks, or vertex_correspondences of another map); none: A as is.
   std::optional<Correspondences> align_with;
-  bool with_scale = false;
+  AlignScale scale = AlignScale::Auto;
   TransportOptions transport;
 };
 /// Each vertex of A (after the optional alignment) maps to its closest point on B.

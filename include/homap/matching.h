@@ -49,6 +49,8 @@ struct MatchingResult {
   MatchingStatus status = MatchingStatus::Optimal;
   long long nodes = 0;
   std::optional<MatrixXi> runner_up;      ///< best feasible M̄ ≠ optimum, if found within the gap
+  std::optional<MatrixXi> runner_up_homology_map;  ///< its homology map M = M̄^{-T}
+  std::vector<int> runner_up_differing_columns;    ///< columns j where the runner-up's M̄ differs from the answer's
   double runner_up_objective = 0;         ///< its objective, or the certified bound best + gap·s if none
   bool runner_up_proven = false;          ///< runner-up (or "none within the gap") proven, not just found
   /// Objective of the heuristic start: the dive + local search; if the dive ran out of time, also the
@@ -71,6 +73,11 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
 /// The columns j of `target` for which 0 is a nearest integer vector in the metric of `gram` (a tie with a
 /// nonzero vector counts too). A unimodular matrix has no zero column, so for these the data proposes nothing.
 std::vector<int> uninformative_columns(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& target);
+
+/// M = M̄^{-T} of a unimodular integer matrix, exactly (verified: Mᵀ M̄ = I); NumericalError otherwise.
+MatrixXi homology_map_of(const MatrixXi& cohomology_map);
+/// The columns j where x and y differ.
+std::vector<int> differing_columns(const MatrixXi& x, const MatrixXi& y);
 
 /// The objective Σ_j (m_j − c_j)ᵀ G (m_j − c_j) of any matrix.
 double matching_objective(const MatchingProblem& problem, const MatrixXi& cohomology_map);

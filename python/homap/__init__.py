@@ -26,7 +26,7 @@ __all__ = [
 ]
 
 _FAMILIES = {"ring-chain": "ring-chain", "ring_chain": "ring-chain", "plate": "plate"}
-_MAP_KEYWORDS = ("vtpm", "v2v", "landmarks", "samples", "fmap", "softmap", "project")
+_MAP_KEYWORDS = ("vtpm", "v2v", "p2p_21", "landmarks", "samples", "fmap", "softmap", "project")
 
 
 def _surface(V, F, name="", source=None):
@@ -226,6 +226,18 @@ def _v2v(a, b, v2v, smoothness):
     return _correspondences(a, b, has_image, face_b, uv_b, "v2v", smoothness)
 
 
+def _p2p_21(a, b, p2p_21, smoothness):
+    if _v.is_path(p2p_21):
+        return _homap.file_map(a, b, "p2p_21", [_v.existing_file(p2p_21, "p2p_21")], smoothness)
+    source = _v.index_array(p2p_21, "p2p_21", (b.num_vertices,), -1, a.num_vertices, "vertex index of A")
+    has_source = np.flatnonzero(source >= 0).astype(np.int32)
+    if has_source.size == 0:
+        raise ValueError("p2p_21: empty map (every entry is -1)")
+    face_a, uv_a = _homap.vertex_points(a, source[has_source])
+    face_b, uv_b = _homap.vertex_points(b, has_source)
+    return _homap.correspondence_map(a, b, face_a, uv_a, face_b, uv_b, "p2p_21", 0, smoothness)
+
+
 def _landmarks(a, b, landmarks, smoothness):
     if _v.is_path(landmarks):  # one file of 'vertex_A vertex_B' lines
         return _homap.file_map(a, b, "landmark_pairs", [_v.existing_file(landmarks, "landmarks")], smoothness)
@@ -306,17 +318,19 @@ def _dense_or_file(x, name):
 
 
 def _fmap(a, b, fmap, smoothness, transposed=False):
-    if _v.is_path(fmap) or isinstance(fmap, np.ndarray):
-        fmap = (fmap, None, None)
-    if not isinstance(fmap, (tuple, list)) or len(fmap) != 3:
-        raise ValueError("fmap: expected C or (C, PhiA, PhiB), each an array or a file path")
+    if _v.is_path(fmap) or isinstance(fmap, np.ndarray) or not isinstance(fmap, (tuple, list)) or len(fmap) != 3:
+        # C alone used to mean homap's eigenbases, whose signs differ from the user's: a silently wrong answer.
+        raise ValueError("fmap: expected (C, PhiA, PhiB), the functional map with the bases it was computed in "
+                         "(each an array or a file path), or (C, 'eigen', 'eigen') for homap's Laplacian "
+                         "eigenbases (as --fmap-eigen K)")
     C, phi_a, phi_b = fmap
     C = _dense_or_file(C, "fmap[0] (C)")
     if transposed:
         C = np.ascontiguousarray(C.T)
-    if (phi_a is None) != (phi_b is None):
-        raise ValueError("fmap: give both bases PhiA and PhiB, or neither (then both are Laplacian eigenbases)")
-    if phi_a is None:
+    eigen = [isinstance(x, str) and x == "eigen" for x in (phi_a, phi_b)]
+    if eigen[0] != eigen[1] or phi_a is None or phi_b is None:
+        raise ValueError("fmap: give both bases PhiA and PhiB, or 'eigen' for both")
+    if eigen[0]:
         if C.shape[0] != C.shape[1]:
             raise ValueError(f"fmap[0] (C): is {C.shape[0]} x {C.shape[1]}; computing the eigenbases needs a "
                              "square C")
@@ -371,11 +385,15 @@ def _projection(a, b, align_landmarks, align_scale, smoothness):
             indices = _landmark_indices(align_landmarks, a, b, "align_landmarks")
             if indices[0].size < 3:
                 raise ValueError(f"align_landmarks: rigid alignment needs at least 3 landmarks, got {indices[0].size}")
-    return _homap.projection_map(a, b, files, indices, bool(align_scale), smoothness)
+    if align_scale is not None and not isinstance(align_scale, (bool, np.bool_)):
+        raise ValueError(f"align_scale: expected None (automatic), True or False, got {align_scale!r}")
+    if align_scale is not None and align_landmarks is None:
+        raise ValueError("infer: align_scale goes with align_landmarks")
+    return _homap.projection_map(a, b, files, indices, None if align_scale is None else bool(align_scale), smoothness)
 
 
-def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, fmap=None, softmap=None,
-          project=False, align_landmarks=None, align_scale=False, objective="alignment", metric="edges",
+def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, samples=None, fmap=None, softmap=None,
+          project=False, align_landmarks=None, align_scale=None, objective="alignment", metric="edges",
           time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness="auto",
           fmap_transposed=False, softmap_transposed=False, threads=0):
     """Infers the homology map A -> B from an input map (the whole method, as ``homap infer``).
@@ -387,11 +405,13 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
       image (-1 = no image), bary (n_A, 3) float, the image's barycentric weights (w0, w1, w2) of the corners
       FB[face_b[i]] (rows sum to 1; excursions up to 1e-3 outside the triangle are clamped).
     - ``v2v``: a path, or (n_A,) int, the vertex of B each vertex of A maps to (-1 = none).
+    - ``p2p_21``: a path, or (n_B,) int, pyFM's point map B -> A: the vertex of A each vertex of B comes from
+      (-1 = none); as pyFM's ``p2p_21`` with mesh1 = A.
     - ``landmarks``: ``(ia, ib)`` paired vertex index arrays (k,) on A and B, or ``(path_a, path_b)`` (.pinned
       or .vts files), or one path of 'vertex_A vertex_B' lines.
     - ``samples``: a path ('fa ua va fb ub vb' lines), or ``(face_a (k,), bary_a (k, 3), face_b (k,),
       bary_b (k, 3))`` point correspondences.
-    - ``fmap``: ``(C, PhiA, PhiB)``: C (k_B, k_A) maps A's spectral coefficients to B's (pyFM's FM_12 with
+    - ``fmap``: ``(C, PhiA, PhiB)`` (or ``(C, "eigen", "eigen")`` for homap's Laplacian eigenbases): C (k_B, k_A) maps A's spectral coefficients to B's (pyFM's FM_12 with
       mesh1 = A), PhiA (n_A, k_A) M_A-orthonormal, PhiB (n_B, k_B); or C (k, k) alone, with both bases the
       first k cotan-Laplacian eigenfunctions (laplacian_eigenbasis). Each may be a path (.npy or text). Note:
       pyFM's point maps ``p2p_21`` go the other way (for each vertex of mesh2, a vertex of mesh1).
@@ -400,7 +420,8 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
     - ``fmap_transposed`` / ``softmap_transposed``: the given C is the k_A x k_B transpose / the soft map is
       (n_A, n_B) (as the CLI's --fmap-transposed / --softmap-transposed; for files written the other way).
     - ``project=True``: closest-point projection of A's vertices onto B, after a rigid alignment from
-      ``align_landmarks`` (same forms as ``landmarks``; ``align_scale=True`` also fits a uniform scale).
+      ``align_landmarks`` (same forms as ``landmarks``; ``align_scale``: None fits a uniform scale when it pays
+      (shapes of different sizes; the rule is in docs/maps.md), True always, False never).
 
     Options: ``objective`` "alignment" (Eq. 18) or "integral" (Eq. 17); ``metric`` "edges" or "hodge";
     ``time_limit`` solver seconds (best-so-far and a certified bound on expiry, ``status`` "time_limit");
@@ -412,12 +433,13 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
     Returns a :class:`Result` (the fields of result.json as numpy arrays).
     """
     t0 = time.perf_counter()
-    given = {"vtpm": vtpm is not None, "v2v": v2v is not None, "landmarks": landmarks is not None,
+    given = {"vtpm": vtpm is not None, "v2v": v2v is not None, "p2p_21": p2p_21 is not None,
+             "landmarks": landmarks is not None,
              "samples": samples is not None, "fmap": fmap is not None, "softmap": softmap is not None,
              "project": bool(project)}
     chosen = [k for k in _MAP_KEYWORDS if given[k]]
     if len(chosen) != 1:
-        raise ValueError("infer: exactly one map keyword is needed (vtpm, v2v, landmarks, samples, fmap, softmap "
+        raise ValueError("infer: exactly one map keyword is needed (vtpm, v2v, p2p_21, landmarks, samples, fmap, softmap "
                          f"or project=True); {len(chosen)} given" + (f": {', '.join(chosen)}" if chosen else ""))
     if align_landmarks is not None and not project:
         raise ValueError("infer: align_landmarks goes with project=True")
@@ -444,6 +466,8 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, landmarks=None, samples=None, 
         m = _vtpm(a, b, vtpm, smoothness)
     elif kind == "v2v":
         m = _v2v(a, b, v2v, smoothness)
+    elif kind == "p2p_21":
+        m = _p2p_21(a, b, p2p_21, smoothness)
     elif kind == "landmarks":
         m = _landmarks(a, b, landmarks, smoothness)
     elif kind == "samples":
@@ -490,7 +514,8 @@ def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True, runner_up_gap=4
     counts do not depend on it. Same problem and output as ``homap solve``.
 
     Returns a dict: "cohomology_map" and "homology_map" (M = M̄⁻ᵀ) (n, n) int64, "objective", "lower_bound",
-    "status" ("optimal" | "time_limit"), "nodes", "runner_up" (None or {"cohomology_map", "objective"}),
+    "status" ("optimal" | "time_limit"), "nodes", "runner_up" (None or {"cohomology_map", "homology_map",
+    "objective", "differing_columns"}),
     "runner_up_lower_bound", "runner_up_proven", "unit" (det(G)^{1/n}), "uninformative_columns" (columns j of C
     nearest to 0: the data says nothing about them), "seconds".
     """
@@ -515,5 +540,6 @@ def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True, runner_up_gap=4
     for key in ("cohomology_map", "homology_map"):
         out[key] = np.asarray(out[key], dtype=np.int64)
     if out["runner_up"] is not None:
-        out["runner_up"]["cohomology_map"] = np.asarray(out["runner_up"]["cohomology_map"], dtype=np.int64)
+        for key in ("cohomology_map", "homology_map"):
+            out["runner_up"][key] = np.asarray(out["runner_up"][key], dtype=np.int64)
     return out

@@ -12,11 +12,11 @@ _REQUIRED = ("genus", "homology_map", "basis_a", "basis_b")
 
 
 def _int_matrix(rows):
-    return np.array(rows, dtype=np.int64).reshape(len(rows), -1)
+    return np.array(rows, dtype=np.int64).reshape(len(rows), len(rows[0]) if len(rows) else 0)
 
 
 def _real_matrix(rows):
-    return np.array(rows, dtype=np.float64).reshape(len(rows), -1)
+    return np.array(rows, dtype=np.float64).reshape(len(rows), len(rows[0]) if len(rows) else 0)
 
 
 class Result:
@@ -34,7 +34,8 @@ class Result:
     - ``objective``, ``lower_bound``, ``residual_constant``, ``runner_up_lower_bound``: floats
     - ``status``: "optimal" or "time_limit"
     - ``uninformative_columns``: list of int, columns of C that round to 0 (the map does not see class j)
-    - ``runner_up``: None or dict {"cohomology_map": (n, n) int64, "objective": float}
+    - ``runner_up``: None or dict {"cohomology_map", "homology_map": (n, n) int64, "objective": float,
+      "differing_columns": list of int}
     - ``confidence``: dict: "support" ("determined", "completed" or "ambiguous", the weakest column's), "columns"
       (per column: "agreement" of the resampled inferences, "fit" of the transported class, "support"),
       "warnings" (plain-language reasons), "resamples", "target_spread", "evidence", "margin"
@@ -55,7 +56,9 @@ class Result:
             elif key in ("basis_a", "basis_b"):
                 value = [np.array(loop, dtype=np.int64) for loop in value]
             elif key == "runner_up" and value is not None:
-                value = {"cohomology_map": _int_matrix(value["cohomology_map"]), "objective": value["objective"]}
+                value = dict(value, cohomology_map=_int_matrix(value["cohomology_map"]))
+                if "homology_map" in value:
+                    value["homology_map"] = _int_matrix(value["homology_map"])
             elif key == "solver":
                 value = dict(value, gram=_real_matrix(value["gram"]))
             elif isinstance(value, dict):

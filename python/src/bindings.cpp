@@ -212,6 +212,7 @@ PYBIND11_MODULE(_homap, m) {
         const TransportOptions t = transport_options(smoothness);
         if (kind == "vtpm") return vtpm_map(a, b, paths.at(0), t);
         if (kind == "v2v") return v2v_map(a, b, paths.at(0), t);
+        if (kind == "p2p_21") return p2p_21_map(a, b, paths.at(0), t);
         if (kind == "samples") return samples_map(a, b, paths.at(0), t);
         if (kind == "landmarks") return landmark_map(a, b, paths.at(0), paths.at(1), t);
         if (kind == "landmark_pairs") return landmark_map(a, b, paths.at(0), t);
@@ -285,9 +286,10 @@ PYBIND11_MODULE(_homap, m) {
   m.def(
       "projection_map",
       [](const Surface& a, const Surface& b, std::optional<std::vector<std::string>> landmark_files,
-         std::optional<std::pair<VectorXi, VectorXi>> landmark_vertices, bool with_scale, std::optional<double> smoothness) {
+         std::optional<std::pair<VectorXi, VectorXi>> landmark_vertices, std::optional<bool> with_scale,
+         std::optional<double> smoothness) {
         ProjectionOptions options;
-        options.with_scale = with_scale;
+        options.scale = !with_scale ? AlignScale::Auto : *with_scale ? AlignScale::Similarity : AlignScale::Rigid;
         options.transport = transport_options(smoothness);
         if (landmark_files) options.align_with = read_landmarks(landmark_files->at(0), landmark_files->at(1), a, b);
         if (landmark_vertices) {
@@ -356,7 +358,9 @@ PYBIND11_MODULE(_homap, m) {
         if (r.runner_up) {
           py::dict ru;
           ru["cohomology_map"] = *r.runner_up;
+          ru["homology_map"] = *r.runner_up_homology_map;
           ru["objective"] = r.runner_up_objective;
+          ru["differing_columns"] = r.runner_up_differing_columns;
           out["runner_up"] = ru;
         } else {
           out["runner_up"] = py::none();

@@ -79,7 +79,7 @@ def test_fmap_transposed_matches_cli_flag(example, spectral, tmp_path):
 
 
 def test_fmap_with_homap_eigenbases_matches_cli_fmap_eigen(example, spectral, tmp_path):
-    """C alone: both bases are homap's Laplacian eigenbases, as `--fmap-eigen K`."""
+    """(C, "eigen", "eigen"): both bases are homap's Laplacian eigenbases, as `--fmap-eigen K`."""
     VA, FA, VB, FB = example["VA"], example["FA"], example["VB"], example["FB"]
     _, phi_a = homap.laplacian_eigenbasis(VA, FA, K)
     _, phi_b = homap.laplacian_eigenbasis(VB, FB, K)
@@ -88,7 +88,16 @@ def test_fmap_with_homap_eigenbases_matches_cli_fmap_eigen(example, spectral, tm
     path = tmp_path / "C.txt"
     np.savetxt(path, C, fmt="%.17g")
     cli = cli_infer(tmp_path, "eigen", example["A"], example["B"], "--fmap", path, "--fmap-eigen", K)
-    r = homap.infer(VA, FA, VB, FB, fmap=path)
+    r = homap.infer(VA, FA, VB, FB, fmap=(path, "eigen", "eigen"))
     assert_same_result(r, cli)
-    assert_same_result(homap.infer(VA, FA, VB, FB, fmap=C), cli)
+    assert_same_result(homap.infer(VA, FA, VB, FB, fmap=(C, "eigen", "eigen")), cli)
     assert r.homology_map.tolist() == example["cli"]["homology_map"]
+
+
+def test_fmap_without_bases_refuses(example):
+    """C alone would be read in homap's eigenbasis, whose signs are not the user's: refused, not guessed."""
+    VA, FA, VB, FB = example["VA"], example["FA"], example["VB"], example["FB"]
+    C = np.eye(K)
+    for fmap in (C, (C, None, None), (C, "eigen", None)):
+        with pytest.raises(ValueError, match="fmap"):
+            homap.infer(VA, FA, VB, FB, fmap=fmap)

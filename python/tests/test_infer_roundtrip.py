@@ -259,3 +259,40 @@ def test_shared_double_torus_twists():
          for k in ("id", "full_twist", "handle_twist")}
     assert (M["id"] == M["full_twist"]).all()
     assert not (M["id"] == M["handle_twist"]).all()
+
+
+def test_p2p_21_matches_cli_and_the_point_map(example, tmp_path):
+    """pyFM's p2p_21 (for each B vertex, the A vertex whose image is nearest) as a point map, array and file."""
+    face_b, bary = read_vtpm_arrays(example["vtpm"], example["FB"])
+    _, p2p_21 = cKDTree(image_positions(example, face_b, bary)).query(example["VB"])
+    path = tmp_path / "p2p_21.txt"
+    np.savetxt(path, p2p_21, fmt="%d")
+    cli = cli_infer(tmp_path, "p2p", example["A"], example["B"], "--p2p-21", path)
+    r = homap.infer(*mesh_args(example), p2p_21=p2p_21)
+    assert r.map["kind"] == "p2p_21"
+    assert r.map["samples"] == len(example["VB"])
+    assert_same_result(r, cli)
+    assert_same_result(homap.infer(*mesh_args(example), p2p_21=path), cli)
+    assert (r.homology_map == np.array(example["cli"]["homology_map"])).all()
+    with pytest.raises(ValueError, match="p2p_21"):
+        homap.infer(*mesh_args(example), p2p_21=p2p_21[:-1])
+    with pytest.raises(ValueError, match="vertex index of A"):
+        homap.infer(*mesh_args(example), p2p_21=np.full(len(example["VB"]), len(example["VA"])))
+
+
+def test_genus_zero_is_the_empty_map():
+    V, F = homap.generate(0, 800)
+    r = homap.infer(V, F, V, F, project=True)
+    assert r.genus == 0
+    assert r.homology_map.shape == (0, 0) and r.cohomology_map.shape == (0, 0)
+    assert r.status == "optimal" and r.determined
+    assert r.basis_a == [] and r.basis_b == []
+
+
+def test_runner_up_carries_its_homology_map(example):
+    r = homap.infer(*mesh_args(example), vtpm=example["vtpm"])
+    ru = r.runner_up
+    assert ru is not None
+    assert (ru["homology_map"].T @ ru["cohomology_map"] == np.eye(4, dtype=np.int64)).all()
+    assert ru["differing_columns"] == [j for j in range(4) if (ru["cohomology_map"][:, j] != r.cohomology_map[:, j]).any()]
+    assert ru["differing_columns"]

@@ -308,13 +308,15 @@ def test_fmap_validation(pair):
     with pytest.raises(ValueError, match=rf"fmap\[1\] \(PhiA\): expected shape \({len(VA)}, n\)"):
         homap.infer(*pair, fmap=(np.ones((3, 4)), phi_a[1:], phi_b))
     with pytest.raises(ValueError, match=r"fmap\[0\] \(C\): row 1 is not finite"):
-        homap.infer(*pair, fmap=(np.array([[1, 0], [np.nan, 1]]), None, None))
-    with pytest.raises(ValueError, match="give both bases PhiA and PhiB, or neither"):
+        homap.infer(*pair, fmap=(np.array([[1, 0], [np.nan, 1]]), "eigen", "eigen"))
+    with pytest.raises(ValueError, match="give both bases PhiA and PhiB, or 'eigen' for both"):
         homap.infer(*pair, fmap=(np.eye(3), phi_a, None))
     with pytest.raises(ValueError, match="computing the eigenbases needs a square C"):
-        homap.infer(*pair, fmap=np.ones((3, 4)))
-    with pytest.raises(ValueError, match="fmap: expected C or"):
+        homap.infer(*pair, fmap=(np.ones((3, 4)), "eigen", "eigen"))
+    with pytest.raises(ValueError, match=r"fmap: expected \(C, PhiA, PhiB\)"):
         homap.infer(*pair, fmap=(np.eye(3), phi_a))
+    with pytest.raises(ValueError, match=r"fmap: expected \(C, PhiA, PhiB\)"):
+        homap.infer(*pair, fmap=np.eye(3))
 
 
 def test_softmap_validation(pair):

@@ -100,13 +100,18 @@ PreparedPair prepare_pair(const Surface& a, const Surface& b, const InferOptions
     throw InputError("genus mismatch: A (" + a.source() + ") has genus " + std::to_string(a.genus()) + ", B (" +
                      b.source() + ") has genus " + std::to_string(b.genus()) +
                      "; a homology map needs surfaces of equal genus");
-  if (a.genus() == 0)
-    throw InputError("both surfaces have genus 0: H1 is trivial, there is no homology map to infer");
   const auto report = [&](const std::string& stage, double s) {
     if (options.on_stage) options.on_stage(stage, s);
   };
   PreparedPair p;
   p.genus = a.genus();
+  if (p.genus == 0) {  // H1 = 0: the empty basis, nothing to factor
+    p.basis_a.intersection_form = p.basis_b.intersection_form = MatrixXi(0, 0);
+    p.harmonic_a.forms = Eigen::MatrixXd(a.num_edges(), 0);
+    p.harmonic_b.forms = Eigen::MatrixXd(b.num_edges(), 0);
+    p.potentials_a = Eigen::MatrixXd(a.num_vertices(), 0);
+    return p;
+  }
   auto t0 = Clock::now();
   p.basis_a = make_basis(a, options.loops_a, options.basis_a);
   p.basis_b = make_basis(b, options.loops_b, options.basis_b);
@@ -147,6 +152,20 @@ InferResult infer_homology_map(const Surface& /*a*/, const Surface& b, const Pre
   r.timings.basis = prepared.basis_seconds;
   r.timings.harmonic = prepared.harmonic_seconds;
 
+  if (r.genus == 0) {
+    // H1 = 0: the homology map is the empty matrix, exactly; the map cannot change that.
+    r.map_stats.kind = map.kind();
+    r.potentials_a = prepared.potentials_a;
+    r.potentials_b = Eigen::MatrixXd(b.num_vertices(), 0);
+    r.transported_forms = Eigen::MatrixXd(b.num_edges(), 0);
+    r.period_matrix = r.problem.gram = r.problem.target = Eigen::MatrixXd(0, 0);
+    r.problem.omega_a = r.problem.omega_b = MatrixXi(0, 0);
+    r.matching.cohomology_map = r.matching.homology_map = MatrixXi(0, 0);
+    r.matching.proof_seconds = 0;
+    r.confidence.support = Support::Determined;
+    r.timings.total = r.timings.basis + r.timings.harmonic + seconds_since(t_start);
+    return r;
+  }
   auto t0 = Clock::now();
   r.potentials_a = prepared.potentials_a;
   r.potentials_b = map.transport(r.potentials_a, r.map_stats);
@@ -187,7 +206,9 @@ std::string result_json(const InferResult& r, const Surface& a, const Surface& b
   j["status"] = to_string(r.matching.status);
   if (r.matching.runner_up)
     j["runner_up"] = {{"cohomology_map", to_json(*r.matching.runner_up)},
-                      {"objective", r.matching.runner_up_objective}};
+                      {"homology_map", to_json(*r.matching.runner_up_homology_map)},
+                      {"objective", r.matching.runner_up_objective},
+                      {"differing_columns", r.matching.runner_up_differing_columns}};
   else
     j["runner_up"] = nullptr;
   j["runner_up_lower_bound"] = r.matching.runner_up_objective;
@@ -215,6 +236,16 @@ std::string result_json(const InferResult& r, const Surface& a, const Surface& b
               {"near_zero", r.map_stats.near_zero},
               {"smoothness", r.map_stats.smoothness},
               {"inlier_share", r.map_stats.inlier_share}};
+  if (const auto& al = r.map_stats.alignment) {
+    j["map"]["alignment"] = {{"model", al->model},
+                             {"chosen", al->chosen_automatically ? "auto" : "user"},
+                             {"rotation", to_json(al->rotation)},
+                             {"translation", {al->translation.x(), al->translation.y(), al->translation.z()}},
+                             {"scale", al->scale},
+                             {"rms_residual", al->rms_residual},
+                             {"rigid_rms", al->rigid_rms},
+                             {"similarity_rms", al->similarity_rms}};
+  }
   j["harmonic_residuals"] = {
       {"a", {{"closedness", r.harmonic_a.closedness_residual},
              {"coclosedness", r.harmonic_a.coclosedness_residual},

@@ -211,6 +211,8 @@ class FunctionalMap final : public InputMap {
     return z;
   }
 
+  std::string kind() const override { return "fmap"; }
+
  private:
   Eigen::MatrixXd C_, basis_b_, analysis_a_;
   SparseMatrix smoothness_;

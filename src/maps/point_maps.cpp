@@ -156,23 +156,59 @@ std::unique_ptr<InputMap> vtpm_map(const Surface& a, const Surface& b, const std
 
 // ---- 2. v2v ---------------------------------------------------------------------------------------------------
 
-std::vector<Index> read_v2v(const std::string& path, const Surface& a, const Surface& b) {
+namespace {
+// One vertex of `to` (or -1) per line, one line per vertex of `from`.
+std::vector<Index> read_vertex_map(const std::string& path, const Surface& from, const Surface& to,
+                                   const std::string& from_name, const std::string& to_name) {
   TextLines lines(path);
   std::vector<std::string_view> t;
   std::vector<Index> target;
   Index images = 0;
+  const std::string vertex_of_to = "vertex of " + to_name, layout = "one vertex of " + to_name + " or -1";
   while (lines.next(t)) {
-    if (Index(target.size()) == a.num_vertices())
-      lines.fail("more lines than the " + std::to_string(a.num_vertices()) + " vertices of A");
-    lines.expect_tokens(t, 1, "one vertex of B or -1");
-    target.push_back(lines.index(t[0], b.num_vertices(), "vertex of B", -1));
+    if (Index(target.size()) == from.num_vertices())
+      lines.fail("more lines than the " + std::to_string(from.num_vertices()) + " vertices of " + from_name);
+    lines.expect_tokens(t, 1, layout.c_str());
+    target.push_back(lines.index(t[0], to.num_vertices(), vertex_of_to.c_str(), -1));
     images += target.back() >= 0;
   }
-  if (Index(target.size()) != a.num_vertices())
-    throw InputError(path + ": has " + std::to_string(target.size()) + " lines, but A has " +
-                     std::to_string(a.num_vertices()) + " vertices");
+  if (Index(target.size()) != from.num_vertices())
+    throw InputError(path + ": has " + std::to_string(target.size()) + " lines, but " + from_name + " has " +
+                     std::to_string(from.num_vertices()) + " vertices");
   check_has_image(lines, images, "every line is -1");
   return target;
+}
+}  // namespace
+
+std::vector<Index> read_v2v(const std::string& path, const Surface& a, const Surface& b) {
+  return read_vertex_map(path, a, b, "A", "B");
+}
+
+std::vector<Index> read_p2p_21(const std::string& path, const Surface& a, const Surface& b) {
+  return read_vertex_map(path, b, a, "B", "A");
+}
+
+Correspondences p2p_21_correspondences(const Surface& a, const Surface& b, const std::vector<Index>& source_of_b) {
+  if (Index(source_of_b.size()) != b.num_vertices())
+    throw InputError("p2p_21 map: " + std::to_string(source_of_b.size()) + " entries, but B has " +
+                     std::to_string(b.num_vertices()) + " vertices");
+  Correspondences pairs;
+  for (Index v = 0; v < Index(source_of_b.size()); ++v) {
+    const Index s = source_of_b[size_t(v)];
+    if (s < 0) continue;
+    if (s >= a.num_vertices())
+      throw InputError("p2p_21 map: entry " + std::to_string(v) + " is vertex " + std::to_string(s) +
+                       ", but A has " + std::to_string(a.num_vertices()) + " vertices");
+    pairs.on_a.push_back(vertex_point(a, s));
+    pairs.on_b.push_back(vertex_point(b, v));
+  }
+  if (pairs.on_a.empty()) throw InputError("p2p_21 map: empty map (every entry is -1)");
+  return pairs;
+}
+
+std::unique_ptr<InputMap> p2p_21_map(const Surface& a, const Surface& b, const std::string& path,
+                                     const TransportOptions& options) {
+  return make_correspondence_map(a, b, p2p_21_correspondences(a, b, read_p2p_21(path, a, b)), "p2p_21", 0, options);
 }
 
 std::unique_ptr<InputMap> v2v_map(const Surface& a, const Surface& b, const std::string& path,

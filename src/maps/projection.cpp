@@ -221,14 +221,60 @@ RigidTransform rigid_alignment(const Surface& a, const Surface& b, const Corresp
   return result;
 }
 
+AlignmentChoice choose_alignment(const Surface& a, const Surface& b, const Correspondences& pairs, AlignScale scale) {
+  AlignmentChoice c;
+  const RigidTransform rigid = rigid_alignment(a, b, pairs, false);
+  const RigidTransform similarity = rigid_alignment(a, b, pairs, true);
+  c.rigid_rms = rigid.rms_residual;
+  c.similarity_rms = similarity.rms_residual;
+  if (scale == AlignScale::Auto) {
+    const double k = double(pairs.on_a.size());
+    const double ratio = (c.rigid_rms * c.rigid_rms) / std::max(c.similarity_rms * c.similarity_rms, 1e-300);
+    c.scaled = 3 * k * std::log(std::max(ratio, 1.0)) > 2;
+  } else {
+    c.scaled = scale == AlignScale::Similarity;
+  }
+  c.transform = c.scaled ? similarity : rigid;
+  return c;
+}
+
+namespace {
+// The projection's correspondences with the alignment in its stats.
+class AlignedProjection final : public InputMap {
+ public:
+  AlignedProjection(std::unique_ptr<InputMap> map, AlignmentStats alignment)
+      : map_(std::move(map)), alignment_(std::move(alignment)) {}
+  Eigen::MatrixXcd transport(const Eigen::MatrixXcd& fields_on_a, TransportStats& stats) const override {
+    Eigen::MatrixXcd z = map_->transport(fields_on_a, stats);
+    stats.alignment = alignment_;
+    return z;
+  }
+  std::string kind() const override { return map_->kind(); }
+  const Correspondences* correspondences() const override { return map_->correspondences(); }
+  std::vector<Eigen::MatrixXcd> resampled_transports(const Eigen::MatrixXcd& fields_on_a) const override {
+    return map_->resampled_transports(fields_on_a);
+  }
+
+ private:
+  std::unique_ptr<InputMap> map_;
+  AlignmentStats alignment_;
+};
+}  // namespace
+
 std::unique_ptr<InputMap> projection_map(const Surface& a, const Surface& b, const ProjectionOptions& options) {
   MatrixX3d points = a.V();
+  std::optional<AlignmentStats> alignment;
   if (options.align_with) {
-    const RigidTransform T = rigid_alignment(a, b, *options.align_with, options.with_scale);
+    const AlignmentChoice c = choose_alignment(a, b, *options.align_with, options.scale);
+    const RigidTransform& T = c.transform;
     for (Index v = 0; v < a.num_vertices(); ++v) points.row(v) = T(a.position(v)).transpose();
+    alignment = AlignmentStats{T.rotation, T.translation, T.scale, T.rms_residual, c.rigid_rms, c.similarity_rms,
+                               c.scaled ? "similarity" : "rigid", options.scale == AlignScale::Auto};
   }
   const std::vector<SurfacePoint> image = closest_points(b, points);
-  return make_correspondence_map(a, b, vertex_correspondences(a, image), "projection", 0, options.transport);
+  auto map = make_correspondence_map(a, b, vertex_correspondences(a, image), "projection", 0, options.transport);
+  if (!alignment) return map;
+  return std::make_unique<AlignedProjection>(std::move(map), std::move(*alignment));
 }
 
 }  // namespace homap

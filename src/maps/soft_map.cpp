@@ -138,6 +138,8 @@ class SoftMap final : public InputMap {
     return z;
   }
 
+  std::string kind() const override { return stats_.kind; }
+
  private:
   SoftMapOptions options_;
   TransportStats stats_;

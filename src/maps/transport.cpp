@@ -167,6 +167,7 @@ class CorrespondenceMap final : public InputMap {
   }
 
   const Correspondences* correspondences() const override { return &pairs_; }
+  std::string kind() const override { return stats_.kind; }
 
   std::vector<Eigen::MatrixXcd> resampled_transports(const Eigen::MatrixXcd& fields_on_a) const override {
     check_fields(n_a_, fields_on_a, stats_.kind);

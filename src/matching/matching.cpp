@@ -182,6 +182,8 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
     if (!is_symplectic(second, problem.omega_a, problem.omega_b) || second == result.cohomology_map)
       throw NumericalError("matching: internal error, invalid runner-up");
     result.runner_up_objective = matching_objective(problem, second);
+    result.runner_up_homology_map = homology_map_of(second);
+    result.runner_up_differing_columns = differing_columns(second, result.cohomology_map);
     result.runner_up = std::move(second);
   } else {
     result.runner_up_objective = out.second_objective;

@@ -104,11 +104,28 @@ TEST_F(InferCli, BadUsageAndInputExitWithTwoAndWriteNothing) {
       {in("B.obj") + " " + in("A.obj") + " --vtpm " + in("twist.vtpm") + " -o " + out.string(), "twist.vtpm"},
       {meshes + "--vtpm " + in("missing.vtpm") + " -o " + out.string(), "missing.vtpm"},
       {meshes + "--vtpm " + in("twist.vtpm") + " --root-a 99999999 -o " + out.string(), "99999999"},
+      // a p2p_21 file has one line per vertex of B, each a vertex of A
+      {meshes + "--p2p-21 " + in("A.obj") + " -o " + out.string(), "one vertex of A or -1"},
+      {meshes + "--p2p-21 " + in("short.p2p") + " -o " + out.string(), "but B has"},
   };
+  std::ofstream(in("short.p2p")) << "0\n1\n2\n";
   for (const Case& c : cases) {
     const CommandResult r = homap_cli("infer " + c.args, dir_);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args;
   }
+}
+
+TEST_F(InferCli, GenusZeroIsTheEmptyMapAndExitsZero) {
+  const std::string sphere = in("sphere.obj");
+  ASSERT_EQ(homap_cli("generate --genus 0 --resolution 800 -o " + sphere, dir_).exit_code, 0);
+  const std::string out = in("sphere_result.json");
+  const CommandResult r = homap_cli("infer " + sphere + " " + sphere + " --project -o " + out, dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream f(out);
+  const nlohmann::json j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["genus"], 0);
+  EXPECT_TRUE(j["homology_map"].empty());
+  EXPECT_EQ(j["status"], "optimal");
 }

@@ -227,3 +227,33 @@ TEST(Infer, GenusMismatchNamesBothGenera) {
     EXPECT_NE(msg.find("genus 0"), std::string::npos) << msg;
   }
 }
+
+// Fig. 7: the chairs differ in size. The default alignment must notice (similarity, not rigid) and give the answer
+// whose classes the projection supports: the rigid alignment with the paper's fixed smoothness gives another M
+// with a larger objective, a near-tie (1.01x) and an uninformative column.
+TEST(InferReference, ShrecDefaultAlignmentScalesAndIsWellDetermined) {
+  HOMAP_REQUIRE_SHARED(pa, kRef + "shrec07_108.off");
+  const Surface a = read_surface(pa), b = read_surface(test::shared_data(kRef + "shrec07_105.off"));
+  const Correspondences landmarks =
+      read_landmarks(test::shared_data(kRef + "shrec07_108.vts"), test::shared_data(kRef + "shrec07_105.vts"), a, b);
+  const auto infer_with = [&](AlignScale scale, bool automatic_smoothness) {
+    ProjectionOptions options;
+    options.align_with = landmarks;
+    options.scale = scale;
+    options.transport.automatic_smoothness = automatic_smoothness;
+    return run(a, b, *projection_map(a, b, options));
+  };
+  const InferResult by_default = infer_with(AlignScale::Auto, true);
+  const InferResult paper_rigid = infer_with(AlignScale::Rigid, false);
+  const InferResult paper_scaled = infer_with(AlignScale::Similarity, false);
+  expect_valid(by_default);
+  ASSERT_TRUE(by_default.map_stats.alignment.has_value());
+  EXPECT_EQ(by_default.map_stats.alignment->model, "similarity");
+  EXPECT_NEAR(by_default.map_stats.alignment->scale, 0.914, 0.01);
+  EXPECT_EQ(by_default.matching.homology_map, paper_scaled.matching.homology_map);
+  EXPECT_NE(paper_rigid.matching.homology_map, paper_scaled.matching.homology_map);
+  EXPECT_TRUE(by_default.matching.uninformative_columns.empty());
+  EXPECT_FALSE(paper_rigid.matching.uninformative_columns.empty());
+  EXPECT_LT(paper_scaled.matching.objective, paper_rigid.matching.objective);
+  for (const ColumnConfidence& c : by_default.confidence.columns) EXPECT_EQ(c.agreement, 1);
+}

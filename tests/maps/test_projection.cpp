@@ -72,7 +72,7 @@ TEST(Projection, AlignmentUndoesAMotionBeforeProjecting) {
     options.align_with->on_a.push_back(vertex_point(a, v));
     options.align_with->on_b.push_back(vertex_point(b, v));
   }
-  options.with_scale = true;
+  options.scale = AlignScale::Similarity;
   options.transport.smoothness_weight = 1e-12;
   Eigen::MatrixXcd z(a.num_vertices(), 1);
   for (Index v = 0; v < a.num_vertices(); ++v) z(v, 0) = std::polar(1.0, 2 * M_PI * (v / 10) / 24.0);

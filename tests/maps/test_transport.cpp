@@ -339,10 +339,14 @@ TEST(Reference, ShrecProjectionAfterAlignment) {
   const Surface a = read_surface(dir + "shrec07_108.off"), b = read_surface(dir + "shrec07_105.off");
   ProjectionOptions options;
   options.align_with = read_landmarks(dir + "shrec07_108.vts", dir + "shrec07_105.vts", a, b);
-  options.with_scale = true;
+  options.scale = AlignScale::Auto;  // the scales differ: auto must scale
+
   TransportStats stats;
   report("shrec07_108 -> shrec07_105", reference_periods(a, b, *projection_map(a, b, options), stats), stats);
   EXPECT_EQ(stats.samples, a.num_vertices());
+  ASSERT_TRUE(stats.alignment.has_value());
+  EXPECT_EQ(stats.alignment->model, "similarity");
+  EXPECT_LT(stats.alignment->similarity_rms, stats.alignment->rigid_rms);
 }
 
 }  // namespace
