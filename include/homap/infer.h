@@ -57,6 +57,9 @@ struct AnswerConfidence {
 /// A column whose transported class is farther than this (relative, G-metric) from the answer's is Completed:
 /// no wrong answer of bench_robustness came closer than 0.78 (docs/confidence.md).
 inline constexpr double kMaxColumnFit = 0.35;
+/// A runner-up with evidence below this is a near tie: under Gaussian errors of the measured spread it is at least
+/// e^-3 ≈ 5 % as likely as the answer, so the columns in which it differs are ambiguous (point maps only).
+inline constexpr double kNearTieEvidence = 3;
 
 struct InferOptions {
   TreeCotreeOptions basis_a, basis_b;                            ///< tree-cotree roots

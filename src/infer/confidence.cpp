@@ -55,15 +55,20 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
   }
   c.margin = (m.runner_up_objective - m.objective) / m.unit;
 
-  std::vector<int> unstable, loose;
+  const bool near_tie = c.resamples > 0 && m.runner_up && c.evidence < kNearTieEvidence;
+  const auto contains = [](const std::vector<int>& v, Index j) { return std::find(v.begin(), v.end(), int(j)) != v.end(); };
+  std::vector<int> unstable, loose, tied;
   for (Index j = 0; j < n; ++j) {
     ColumnConfidence& col = c.columns[size_t(j)];
-    const bool uninformative = std::find(m.uninformative_columns.begin(), m.uninformative_columns.end(), int(j)) !=
-                               m.uninformative_columns.end();
+    const bool uninformative = contains(m.uninformative_columns, j);
+    if (near_tie && contains(m.runner_up_differing_columns, j)) {
+      col.support = Support::Ambiguous;
+      if (col.agreement == 1) tied.push_back(int(j));
+    }
     if (col.agreement < 1) {
       col.support = Support::Ambiguous;
       unstable.push_back(int(j));
-    } else if (col.fit > kMaxColumnFit || uninformative) {
+    } else if ((col.fit > kMaxColumnFit || uninformative) && col.support != Support::Ambiguous) {
       col.support = Support::Completed;
       if (!uninformative) loose.push_back(int(j));
     }
@@ -73,6 +78,11 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
     c.warnings.push_back(fmt::format("column(s) {} change when the inference is repeated without a third of the "
                                      "correspondences: the map does not determine them",
                                      fmt::join(unstable, ", ")));
+  if (!tied.empty())
+    c.warnings.push_back(fmt::format("near tie: the runner-up differs in column(s) {} and is within the measured noise "
+                                     "(evidence {:.2g} < {:g}: at least {:.0f} % as likely as the answer)",
+                                     fmt::join(tied, ", "), c.evidence, kNearTieEvidence,
+                                     100 * std::exp(-c.evidence)));
   if (!loose.empty())
     c.warnings.push_back(fmt::format("the transported classes of column(s) {} are far from the answer (the map is too "
                                      "degraded there); the constraint completed them with the simplest compatible "

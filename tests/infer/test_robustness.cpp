@@ -22,17 +22,19 @@ struct Pair {
   MatrixXi truth;
 };
 
+Pair double_torus(const std::string& vtpm) {
+  Surface a = read_surface(test::shared_data(kRef + "double_torus_round_iso.obj"));
+  Surface b = read_surface(test::shared_data(kRef + "double_torus_blocky.obj"));
+  PreparedPair prepared = prepare_pair(a, b);
+  const auto map = vtpm_map(a, b, test::shared_data(kRef + vtpm));
+  Correspondences dense = *map->correspondences();
+  MatrixXi truth = infer_homology_map(a, b, prepared, *map).matching.homology_map;
+  return Pair{std::move(a), std::move(b), std::move(prepared), std::move(dense), std::move(truth)};
+}
+
 // The double torus with its handle-twist map: the twist is the first thing noise destroys.
 const Pair& handle_twist() {
-  static const Pair p = [] {
-    Surface a = read_surface(test::shared_data(kRef + "double_torus_round_iso.obj"));
-    Surface b = read_surface(test::shared_data(kRef + "double_torus_blocky.obj"));
-    PreparedPair prepared = prepare_pair(a, b);
-    const auto map = vtpm_map(a, b, test::shared_data(kRef + "double_torus_round_iso_on_blocky_handle_twist.vtpm"));
-    Correspondences dense = *map->correspondences();
-    MatrixXi truth = infer_homology_map(a, b, prepared, *map).matching.homology_map;
-    return Pair{std::move(a), std::move(b), std::move(prepared), std::move(dense), std::move(truth)};
-  }();
+  static const Pair p = double_torus("double_torus_round_iso_on_blocky_handle_twist.vtpm");
   return p;
 }
 
@@ -131,4 +133,24 @@ TEST(Robustness, ConsensusWeightsSeparatePermutedImagesOnASyntheticTorus) {
   o.outliers = 0;
   const maps_detail::ConsensusWeights clean = maps_detail::consensus_weights(t, t, degrade_correspondences(t, t, dense, o));
   EXPECT_GT(clean.inlier_share, 0.97);
+}
+
+TEST(Robustness, ANearTieIsAmbiguousEvenWhenTheResamplesAgree) {
+  // 24 samples of the identity map (bench_robustness's sparsity cell 24, seed 3): the answer is right and the
+  // three resamples agree, but the runner-up is within the measured noise, so the report must not claim it.
+  HOMAP_REQUIRE_SHARED(path, kRef + "double_torus_round_iso_on_blocky_id.vtpm");
+  const Pair p = double_torus("double_torus_round_iso_on_blocky_id.vtpm");
+  DegradeOptions sparse;
+  sparse.keep = 24;
+  sparse.seed = 1000003ull * 3 + 7919ull * 7 + 31ull * 2 + 1;
+  const InferResult r = degraded(p, sparse);
+  EXPECT_EQ(r.matching.homology_map, p.truth);
+  ASSERT_TRUE(r.matching.runner_up.has_value());
+  EXPECT_LT(r.confidence.evidence, kNearTieEvidence);
+  EXPECT_FALSE(r.confidence.determined());
+  for (int j : r.matching.runner_up_differing_columns)
+    EXPECT_EQ(r.confidence.columns[size_t(j)].support, Support::Ambiguous) << "column " << j;
+  bool warned = false;
+  for (const std::string& w : r.confidence.warnings) warned |= w.find("near tie") != std::string::npos;
+  EXPECT_TRUE(warned);
 }
