@@ -1,5 +1,6 @@
 // End-to-end timing of `infer` on every reference pair: per-stage medians over several runs.
-// Usage: bench_pipeline [runs=5] [data_dir=../shared/data/reference]   (prints a Markdown table)
+// Usage: bench_pipeline [runs=5] [data_dir=../shared/data/reference] [--paper-transport]   (a Markdown table)
+// --paper-transport: the paper's fixed smoothness (w = 1e-3), no consensus weights, no resampled inferences.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -26,19 +27,35 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
-  const std::string dir = argc > 2 ? argv[2] : std::string(HOMAP_SHARED_DATA) + "/reference";
+  std::vector<std::string> positional;
+  bool paper = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--paper-transport")
+      paper = true;
+    else
+      positional.push_back(arg);
+  }
+  const int runs = positional.size() > 0 ? std::max(1, std::atoi(positional[0].c_str())) : 5;
+  const std::string dir = positional.size() > 1 ? positional[1] : std::string(HOMAP_SHARED_DATA) + "/reference";
+  TransportOptions transport;
+  InferOptions options;
+  if (paper) {
+    transport.automatic_smoothness = false;
+    transport.consensus_weights = false;
+    options.resample = false;
+  }
   if (!std::filesystem::exists(dir)) {
     std::cerr << "bench_pipeline: " << dir << " is absent; nothing to measure\n";
     return 0;
   }
-  const std::vector<bench::ReferencePair> pairs = bench::reference_pairs();
-  std::printf("| pair | g | V_A | V_B | load | basis | harmonic | map+transport | solve | total | status | nodes |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  const std::vector<bench::ReferencePair> pairs = bench::reference_pairs(transport);
+  std::printf("| pair | g | V_A | V_B | load | basis | harmonic | map+transport | solve | confidence | total | status | "
+              "support |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const bench::ReferencePair& p : pairs) {
-    std::vector<double> load, basis, harmonic, transport, solve, total;
-    std::string status;
-    long long nodes = 0;
+    std::vector<double> load, basis, harmonic, transport, solve, confidence, total;
+    std::string status, support;
     Index va = 0, vb = 0;
     int genus = 0;
     for (int run = 0; run < runs; ++run) {
@@ -48,7 +65,7 @@ int main(int argc, char** argv) {
       const auto t1 = std::chrono::steady_clock::now();
       const auto map = p.map(a, b, dir);
       const auto t2 = std::chrono::steady_clock::now();
-      const InferResult r = infer_homology_map(a, b, *map);
+      const InferResult r = infer_homology_map(a, b, *map, options);
       const auto t3 = std::chrono::steady_clock::now();
       const double map_s = std::chrono::duration<double>(t2 - t1).count();
       load.push_back(std::chrono::duration<double>(t1 - t0).count());
@@ -56,14 +73,15 @@ int main(int argc, char** argv) {
       harmonic.push_back(r.timings.harmonic);
       transport.push_back(map_s + r.timings.transport);
       solve.push_back(r.timings.solve);
+      confidence.push_back(r.timings.confidence);
       total.push_back(std::chrono::duration<double>(t3 - t0).count());
       status = to_string(r.matching.status);
-      nodes = r.matching.nodes;
+      support = paper ? "-" : to_string(r.confidence.support);
       va = a.num_vertices(), vb = b.num_vertices(), genus = r.genus;
     }
-    std::printf("| %s | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.4f | %.3f | %s | %lld |\n", p.name.c_str(), genus,
-                va, vb, median(load), median(basis), median(harmonic), median(transport), median(solve),
-                median(total), status.c_str(), nodes);
+    std::printf("| %s | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.4f | %.3f | %.3f | %s | %s |\n", p.name.c_str(),
+                genus, va, vb, median(load), median(basis), median(harmonic), median(transport), median(solve),
+                median(confidence), median(total), status.c_str(), support.c_str());
     std::fflush(stdout);
   }
   std::printf("\nmedians of %d runs, seconds\n", runs);

@@ -16,13 +16,14 @@ struct ReferencePair {
   bool landmarks = false;  // a handful of points (degraded by dropping landmarks, not by keeping 0.5 %)
 };
 
-inline std::vector<ReferencePair> reference_pairs() {
-  const auto vtpm = [](std::string file) {
-    return [file](const Surface& a, const Surface& b, const std::string& d) { return vtpm_map(a, b, d + "/" + file); };
+/// Every map is built with transport options t (default: homap's robust transport).
+inline std::vector<ReferencePair> reference_pairs(const TransportOptions& t = {}) {
+  const auto vtpm = [t](std::string file) {
+    return [file, t](const Surface& a, const Surface& b, const std::string& d) { return vtpm_map(a, b, d + "/" + file, t); };
   };
-  const auto landmarks = [](std::string on_a, std::string on_b) {
-    return [on_a, on_b](const Surface& a, const Surface& b, const std::string& d) {
-      return landmark_map(a, b, d + "/" + on_a, d + "/" + on_b);
+  const auto landmarks = [t](std::string on_a, std::string on_b) {
+    return [on_a, on_b, t](const Surface& a, const Surface& b, const std::string& d) {
+      return landmark_map(a, b, d + "/" + on_a, d + "/" + on_b, t);
     };
   };
   return {
@@ -42,13 +43,18 @@ inline std::vector<ReferencePair> reference_pairs() {
       {"pyramid -> eiffel landmarks (Fig. 9)", "pyramid_frame.obj", "eiffel_tower.obj",
        landmarks("pyramid_frame.pinned", "eiffel_tower.pinned"), true},
       {"shrec07 108 -> 105 projection (Fig. 7)", "shrec07_108.off", "shrec07_105.off",
-       [](const Surface& a, const Surface& b, const std::string& d) {
+       [t](const Surface& a, const Surface& b, const std::string& d) {
          ProjectionOptions o;
+         o.transport = t;
          o.align_with = read_landmarks(d + "/shrec07_108.vts", d + "/shrec07_105.vts", a, b);
          return projection_map(a, b, o);
        }},
       {"komainu 25k -> 31k projection (Fig. 8 meshes)", "komainu_a_25k.obj", "komainu_b_31k.obj",
-       [](const Surface& a, const Surface& b, const std::string&) { return projection_map(a, b); }},
+       [t](const Surface& a, const Surface& b, const std::string&) {
+         ProjectionOptions o;
+         o.transport = t;
+         return projection_map(a, b, o);
+       }},
   };
 }
 
