@@ -4,6 +4,7 @@
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "maps/transport.h"
@@ -39,11 +40,13 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
   SmoothnessChoice choice;
   if (n < kFolds) return choice;
   const std::vector<Eigen::VectorXd> train = fold_weights(weights);
-  std::vector<double> scores(kGrid, std::numeric_limits<double>::quiet_NaN());
+  // Per correspondence: the mean cosine between its held-out prediction and its value (1 = perfect).
+  std::vector<Eigen::VectorXd> agreement(kGrid);
   std::vector<std::vector<Eigen::MatrixXcd>> fold_fits(kGrid);
-  const auto score_of = [&](int g) {
-    if (!std::isnan(scores[size_t(g)])) return scores[size_t(g)];
-    double score = 0, total = 0;
+  const double total = weights.sum();
+  const auto evaluate = [&](int g) {
+    if (agreement[size_t(g)].size()) return;
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(n);
     for (int f = 0; f < kFolds; ++f) {
       fold_fits[size_t(g)].push_back(fits.fit(train[size_t(f)], kSmoothnessGrid[g], data));
       const Eigen::MatrixXcd predicted = P_b * fold_fits[size_t(g)].back();
@@ -51,21 +54,42 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
         if (fold_of(i) != f) continue;
         for (Index j = 0; j < Index(data.cols()); ++j) {
           const double r = std::abs(predicted(i, j));
-          if (r > 0) score += weights[i] * std::real(std::conj(predicted(i, j)) * data(i, j)) / r;
+          if (r > 0) a[i] += std::real(std::conj(predicted(i, j)) * data(i, j)) / r;
         }
-        total += weights[i] * double(data.cols());
+        a[i] /= std::max<double>(1, double(data.cols()));
       }
     }
-    return scores[size_t(g)] = score / std::max(total, 1e-300);
+    agreement[size_t(g)] = std::move(a);
+  };
+  const auto score_of = [&](int g) {
+    evaluate(g);
+    return weights.dot(agreement[size_t(g)]) / std::max(total, 1e-300);
+  };
+  // Weighted mean and standard error of the paired per-correspondence gain of grid point g over h.
+  const auto gain_and_error = [&](int g, int h) {
+    evaluate(g);
+    evaluate(h);
+    const Eigen::VectorXd d = agreement[size_t(g)] - agreement[size_t(h)];
+    const double mean = weights.dot(d) / std::max(total, 1e-300);
+    const double var = (weights.array().square() * (d.array() - mean).square()).sum() / std::max(total * total, 1e-300);
+    return std::pair{mean, std::sqrt(var)};
   };
   // The held-out score is unimodal in log w in practice: start in the middle of the grid and climb.
   int best = kGrid / 2;
   for (int step : {-1, +1})
     while (best + step >= 0 && best + step < kGrid && score_of(best + step) > score_of(best)) best += step;
+  // Then the least smoothing the held-out data cannot reject (one standard error of the paired gain): with few
+  // or clean correspondences the scores are flat, and interpolating keeps the windings that smoothing can wash
+  // out; with noisy ones the gain of smoothing is many standard errors and stays.
+  while (best > 0) {
+    const auto [gain, error] = gain_and_error(best, best - 1);
+    if (gain > error) break;
+    --best;
+  }
   choice.weight = kSmoothnessGrid[best];
   choice.score = score_of(best);
   choice.fold_fits = std::move(fold_fits[size_t(best)]);
-  for (double s : scores) choice.evaluated += !std::isnan(s);
+  for (const Eigen::VectorXd& a : agreement) choice.evaluated += a.size() > 0;
   return choice;
 }
 
