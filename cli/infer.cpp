@@ -28,7 +28,7 @@ struct InferArgs {
   bool project = false, fmap_transposed = false, softmap_transposed = false, align_scale = false, align_rigid = false;
   Index root_a = -1, root_b = -1;
   std::string loops_a, loops_b;
-  std::string objective = "alignment", metric = "edges";
+  std::string objective = "alignment", metric = "edges", orientation = "auto";
   double time_limit = 60;
   std::string smoothness = "auto";
   int threads = 0;
@@ -137,6 +137,7 @@ int run_infer(const InferArgs& o) {
   if (!o.loops_b.empty()) options.loops_b = read_vertex_loops(o.loops_b);
   options.objective = parse_objective(o.objective);
   options.metric = parse_form_metric(o.metric);
+  options.orientation = parse_orientation_mode(o.orientation);
   options.matching.time_limit = o.time_limit;
   options.matching.threads = o.threads;
   double last_progress = 0;
@@ -172,6 +173,14 @@ int run_infer(const InferArgs& o) {
     log(1, fmt::format("[align]     {} ({}), scale {:.4g}, rms residual {:.4g} (rigid {:.4g}, similarity {:.4g})",
                        al->model, al->chosen_automatically ? "chosen by residual" : "as requested", al->scale,
                        al->rms_residual, al->rigid_rms, al->similarity_rms));
+  {
+    const OrientationEvidence& e = r.orientation;
+    log(1, fmt::format("[orientation] {} ({}; the best {} answer: objective {:.6g}, margin {:.3g} lattice units{})",
+                       to_string(e.orientation), e.mode == OrientationMode::Auto ? "from the data" : "forced",
+                       to_string(e.orientation == Orientation::Preserving ? Orientation::Reversing
+                                                                          : Orientation::Preserving),
+                       e.other_objective, e.margin, e.decided ? "" : ", not decided"));
+  }
   {
     std::string columns;
     for (const ColumnConfidence& c : r.confidence.columns) columns += " " + to_string(c.support);
@@ -222,7 +231,8 @@ int run_infer(const InferArgs& o) {
   }
   outputs.commit();
   if (!o.report.empty()) log(1, "[report]    " + o.report);
-  std::cout << "homology map M (A's basis -> B's basis), status " << to_string(r.matching.status) << ":\n"
+  std::cout << "homology map M (A's basis -> B's basis), orientation " << to_string(r.orientation.orientation)
+            << ", status " << to_string(r.matching.status) << ":\n"
             << format_matrix(r.matching.homology_map, "  ") << "result: " << o.output << "\n";
   if (!o.report.empty()) std::cout << "report: " << o.report << "\n";
   return 0;
@@ -276,6 +286,9 @@ const Registration registration{Command{
           ->check(CLI::IsMember({"alignment", "integral"}));
       sub.add_option("--metric", o->metric, "inner product of 1-forms in Eq. 18: edges (default) | hodge")
           ->check(CLI::IsMember({"edges", "hodge"}));
+      sub.add_option("--orientation", o->orientation,
+                     "auto (default: decided by the data) | preserving (Mᵀ Ω_B M = Ω_A) | reversing (= −Ω_A)")
+          ->check(CLI::IsMember({"auto", "preserving", "reversing"}));
       sub.add_option("--time-limit", o->time_limit, "solver time limit in seconds (default 60)")
           ->check(finite_in(0, 1e9));
       sub.add_option("--threads", o->threads, "solver threads (0: one per core, default; same answer for any)")

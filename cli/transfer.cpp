@@ -97,9 +97,20 @@ int run(const TransferArgs& args) {
                                                   "basis_a");
   const HomologyBasis basis_b = basis_from_result(b, read_vertex_lists(result, args.result, "basis_b"), args.result,
                                                   "basis_b");
-  if (m.transpose() * basis_b.intersection_form * m != basis_a.intersection_form)
-    throw InputError(fmt::format("{}: \"homology_map\" M does not satisfy Mᵀ Ω_B M = Ω_A for the stored bases",
-                                 args.result));
+  // A reversing map carries Ω_A to −Ω_A (docs/orientation.md); results without the key are older and preserving.
+  std::string orientation = "preserving";
+  if (result.contains("orientation")) {
+    const nlohmann::json& o = result["orientation"];
+    if (!o.is_string() || (o != "preserving" && o != "reversing"))
+      throw InputError(fmt::format("{}: \"orientation\" must be \"preserving\" or \"reversing\", got {}", args.result,
+                                   o.dump()));
+    orientation = o.get<std::string>();
+  }
+  const int sign = orientation == "reversing" ? -1 : 1;
+  if (m.transpose() * basis_b.intersection_form * m != sign * basis_a.intersection_form)
+    throw InputError(fmt::format("{}: \"homology_map\" M does not satisfy Mᵀ Ω_B M = {}Ω_A for the stored bases "
+                                 "(orientation {})",
+                                 args.result, sign < 0 ? "−" : "", orientation));
 
   std::vector<Loop> loops_on_a;
   if (args.loops.empty()) {

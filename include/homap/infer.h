@@ -61,12 +61,47 @@ inline constexpr double kMaxColumnFit = 0.35;
 /// e^-3 ≈ 5 % as likely as the answer, so the columns in which it differs are ambiguous (point maps only).
 inline constexpr double kNearTieEvidence = 3;
 
+/// Whether the map preserves or reverses orientation (docs/orientation.md). A preserving map's homology map
+/// satisfies Mᵀ Ω_B M = Ω_A, a reversing one's Mᵀ Ω_B M = −Ω_A (a mirror, a reflection symmetry, a copy with
+/// every face flipped).
+enum class Orientation { Preserving, Reversing };
+/// Auto: solve under both constraints and keep the better answer; the others force one constraint.
+enum class OrientationMode { Auto, Preserving, Reversing };
+std::string to_string(Orientation o);                   // "preserving" | "reversing"
+std::string to_string(OrientationMode m);               // "auto" | "preserving" | "reversing"
+OrientationMode parse_orientation_mode(const std::string& name);  // InputError otherwise
+/// The form the cohomology map carries: M̄ (±Ω_A) M̄ᵀ = Ω_B, i.e. Ω_A or −Ω_A.
+MatrixXi oriented_form(const MatrixXi& omega_a, Orientation o);
+
+/// How the orientation was decided and by how much (docs/orientation.md).
+struct OrientationEvidence {
+  Orientation orientation = Orientation::Preserving;
+  OrientationMode mode = OrientationMode::Auto;
+  /// The optimum under the other constraint (or the best found when other_proven is false) and its certified
+  /// lower bound; NaN when the other orientation was not solved.
+  double other_objective = 0, other_lower_bound = 0;
+  bool other_proven = false;
+  std::optional<MatrixXi> other_cohomology_map;  ///< the other orientation's best M̄
+  /// (other_lower_bound − objective) / s in lattice units s = det(G)^{1/2g}: negative when the other
+  /// orientation fits the data better (only possible when the orientation was forced).
+  double margin = 0;
+  /// ⟨C Ω_A Cᵀ, Ω_B⟩ / ⟨Ω_B, Ω_B⟩ of the unconstrained target C: about +1 for a preserving map, −1 for a
+  /// reversing one, near 0 when C has shrunk (degraded maps). Reported, not used for the decision.
+  double form_sign = 0;
+  /// The data decide the orientation: |margin| ≥ kMinOrientationMargin.
+  bool decided = false;
+};
+/// Below this many lattice units between the two orientations' optima, the orientation is not decided by the
+/// data (a warning, and the answer is not `determined`): docs/orientation.md.
+inline constexpr double kMinOrientationMargin = 1.0;
+
 struct InferOptions {
   TreeCotreeOptions basis_a, basis_b;                            ///< tree-cotree roots
   std::optional<std::vector<std::vector<Index>>> loops_a, loops_b;  ///< user bases (closed vertex sequences)
   Objective objective = Objective::Alignment;
   FormMetric metric = FormMetric::EdgeSum;
   MatchingOptions matching;
+  OrientationMode orientation = OrientationMode::Auto;
   /// Resampled inferences for the confidence report (point maps): one without each cross-validation fold of
   /// the correspondences, with the smoothness chosen for the full map (InputMap::resampled_transports).
   bool resample = true;
@@ -89,7 +124,10 @@ struct InferResult {
   Eigen::MatrixXd transported_forms;  ///< f(B_A): |E_B| x 2g decoded images of A's harmonic forms
   Eigen::MatrixXd period_matrix;      ///< ∮_{b_i} f(a_j) (2g x 2g): Eq. (16) before rounding
   MatchingProblem problem;            ///< G and C (C = unconstrained real least-squares cohomology map)
-  MatchingResult matching;            ///< cohomology map M̄, homology map M = M̄^{-T}, bounds, runner-up
+  /// Cohomology map M̄, homology map M = M̄^{-T}, bounds, runner-up, all under the chosen orientation's
+  /// constraint (problem.omega_a = oriented_form(Ω_A, orientation.orientation)).
+  MatchingResult matching;
+  OrientationEvidence orientation;
   double residual_constant = 0;       ///< objective of Eq. (17)/(18) = matching.objective + residual_constant
   TransportStats map_stats;
   AnswerConfidence confidence;

@@ -395,7 +395,7 @@ def _projection(a, b, align_landmarks, align_scale, smoothness):
 def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, samples=None, fmap=None, softmap=None,
           project=False, align_landmarks=None, align_scale=None, objective="alignment", metric="edges",
           time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness="auto",
-          fmap_transposed=False, softmap_transposed=False, threads=0):
+          fmap_transposed=False, softmap_transposed=False, threads=0, orientation="auto"):
     """Infers the homology map A -> B from an input map (the whole method, as ``homap infer``).
 
     A is (VA (n_A, 3), FA (m_A, 3)), B is (VB (n_B, 3), FB (m_B, 3)); both must have the same genus g.
@@ -428,7 +428,9 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
     ``root_a``, ``root_b`` tree-cotree roots; ``loops_a``, ``loops_b`` user bases (2g closed vertex sequences);
     ``smoothness`` weight of the harmonic regularizer in transport: "auto" (default) chooses it per point map by
     cross-validation on the correspondences, a number fixes it; ``threads`` solver threads (0: one per core; the
-    answer does not depend on it).
+    answer does not depend on it); ``orientation`` "auto" (decided by the data: both constraints Mᵀ Ω_B M = ±Ω_A
+    are solved and the better kept, with a warning when they are close), "preserving" or "reversing" (forced;
+    a warning when the data favour the other), docs/orientation.md.
 
     Returns a :class:`Result` (the fields of result.json as numpy arrays).
     """
@@ -447,6 +449,8 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
         raise ValueError(f"objective: expected 'alignment' or 'integral', got {objective!r}")
     if metric not in ("edges", "hodge"):
         raise ValueError(f"metric: expected 'edges' or 'hodge', got {metric!r}")
+    if not isinstance(orientation, str) or orientation not in ("auto", "preserving", "reversing"):
+        raise ValueError(f"orientation: expected 'auto', 'preserving' or 'reversing', got {orientation!r}")
     time_limit = _v.real(time_limit, "time_limit", 0)
     smoothness = _smoothness(smoothness)
     threads = _v.integer(threads, "threads", 0, 1025)
@@ -480,8 +484,8 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
         m = _projection(a, b, align_landmarks, align_scale, smoothness)
     t_map = time.perf_counter() - t0 - t_load
 
-    text = _homap.infer_json(a, b, m, root_a, root_b, loops_a, loops_b, objective, metric, time_limit, threads, t_load,
-                             t_map)
+    text = _homap.infer_json(a, b, m, root_a, root_b, loops_a, loops_b, objective, metric, orientation, time_limit,
+                             threads, t_load, t_map)
     return Result.from_json(text)
 
 

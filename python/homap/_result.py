@@ -26,6 +26,10 @@ class Result:
 
     - ``genus``: g
     - ``homology_map``: (n, n) int64 M, coordinates on A's basis -> coordinates on B's basis; Mᵀ Ω_B M = Ω_A
+      for an orientation-preserving map, −Ω_A for a reversing one
+    - ``orientation``: "preserving" or "reversing"; ``orientation_evidence``: dict with "mode" ("auto" or the
+      forced one), "decided", "margin" (lattice units to the other orientation's best answer), "other_objective",
+      "other_lower_bound", "other_proven", "form_sign", "other_cohomology_map" ((n, n) int64) (docs/orientation.md)
     - ``cohomology_map``: (n, n) int64 M̄ = M⁻ᵀ
     - ``intersection_form_a``, ``intersection_form_b``: (n, n) int64 Ω_A, Ω_B
     - ``basis_a``, ``basis_b``: lists of n int64 arrays, closed vertex sequences (first vertex not repeated)
@@ -59,6 +63,10 @@ class Result:
                 value = dict(value, cohomology_map=_int_matrix(value["cohomology_map"]))
                 if "homology_map" in value:
                     value["homology_map"] = _int_matrix(value["homology_map"])
+            elif key == "orientation_evidence" and isinstance(value, dict):
+                value = dict(value)
+                if value.get("other_cohomology_map") is not None:
+                    value["other_cohomology_map"] = _int_matrix(value["other_cohomology_map"])
             elif key == "solver":
                 value = dict(value, gram=_real_matrix(value["gram"]))
             elif isinstance(value, dict):

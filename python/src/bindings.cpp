@@ -309,7 +309,8 @@ PYBIND11_MODULE(_homap, m) {
       "infer_json",
       [](const Surface& a, const Surface& b, const InputMap& map, Index root_a, Index root_b,
          std::optional<VertexLoops> loops_a, std::optional<VertexLoops> loops_b, const std::string& objective,
-         const std::string& metric, double time_limit, int threads, double load_seconds, double map_seconds) {
+         const std::string& metric, const std::string& orientation, double time_limit, int threads,
+         double load_seconds, double map_seconds) {
         const auto t0 = std::chrono::steady_clock::now();
         if (a.genus() != b.genus())
           throw InputError("genus mismatch: A (" + a.source() + ") has genus " + std::to_string(a.genus()) +
@@ -321,6 +322,7 @@ PYBIND11_MODULE(_homap, m) {
         options.loops_b = std::move(loops_b);
         options.objective = parse_objective(objective);
         options.metric = parse_form_metric(metric);
+        options.orientation = parse_orientation_mode(orientation);
         options.matching.time_limit = time_limit;
         options.matching.threads = threads;
         InferResult r = infer_homology_map(a, b, map, options);

@@ -36,7 +36,8 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
     double spread = 0;
     for (const Eigen::MatrixXcd& z : map.resampled_transports(prepared.potentials_a)) {
       const MatchingProblem problem =
-          infer_detail::matching_problem(prepared, b, decode_forms(b, z), options.objective, options.metric);
+          infer_detail::matching_problem(prepared, b, decode_forms(b, z), options.objective, options.metric,
+                                         r.orientation.orientation);
       const MatrixXi answer = solve_symplectic_matching(problem, quick).cohomology_map;
       for (Index j = 0; j < n; ++j) {
         agree[size_t(j)] += answer.col(j) == m.cohomology_map.col(j);
@@ -92,6 +93,7 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
     c.warnings.push_back(fmt::format("the map carries no information about column(s) {}; the constraint completed "
                                      "them with the simplest compatible classes",
                                      fmt::join(m.uninformative_columns, ", ")));
+  if (infer_detail::orientation_warnings(r.orientation, c.warnings)) c.support = Support::Ambiguous;
   return c;
 }
 

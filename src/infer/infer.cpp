@@ -50,11 +50,11 @@ nlohmann::json basis_json(const Surface& s, const HomologyBasis& basis) {
 namespace infer_detail {
 
 MatchingProblem matching_problem(const PreparedPair& prepared, const Surface& b, const Eigen::MatrixXd& Y,
-                                 Objective objective, FormMetric metric, double* residual_constant,
-                                 Eigen::MatrixXd* period_matrix) {
+                                 Objective objective, FormMetric metric, Orientation orientation,
+                                 double* residual_constant, Eigen::MatrixXd* period_matrix) {
   const Index n = 2 * prepared.genus;
   MatchingProblem problem;
-  problem.omega_a = prepared.basis_a.intersection_form;
+  problem.omega_a = oriented_form(prepared.basis_a.intersection_form, orientation);
   problem.omega_b = prepared.basis_b.intersection_form;
   double residual = 0;
   if (objective == Objective::Integral) {
@@ -175,9 +175,13 @@ InferResult infer_homology_map(const Surface& /*a*/, const Surface& b, const Pre
   report("transport", r.timings.transport);
 
   t0 = Clock::now();
-  r.problem = infer_detail::matching_problem(prepared, b, r.transported_forms, options.objective, options.metric,
-                                             &r.residual_constant);
-  r.matching = solve_symplectic_matching(r.problem, options.matching);
+  infer_detail::OrientedSolve solved = infer_detail::solve_oriented(
+      infer_detail::matching_problem(prepared, b, r.transported_forms, options.objective, options.metric,
+                                     Orientation::Preserving, &r.residual_constant),
+      options.matching, options.orientation);
+  r.problem = std::move(solved.problem);
+  r.matching = std::move(solved.matching);
+  r.orientation = std::move(solved.evidence);
   r.timings.solve = seconds_since(t0);
   report("solve", r.timings.solve);
 
@@ -204,6 +208,19 @@ std::string result_json(const InferResult& r, const Surface& a, const Surface& b
   j["lower_bound"] = r.matching.lower_bound;
   j["residual_constant"] = r.residual_constant;
   j["status"] = to_string(r.matching.status);
+  j["orientation"] = to_string(r.orientation.orientation);
+  {
+    const OrientationEvidence& e = r.orientation;
+    j["orientation_evidence"] = {{"mode", to_string(e.mode)},
+                                 {"decided", e.decided},
+                                 {"margin", e.margin},
+                                 {"other_objective", e.other_objective},
+                                 {"other_lower_bound", e.other_lower_bound},
+                                 {"other_proven", e.other_proven},
+                                 {"form_sign", e.form_sign}};
+    j["orientation_evidence"]["other_cohomology_map"] =
+        e.other_cohomology_map ? to_json(*e.other_cohomology_map) : nlohmann::json(nullptr);
+  }
   if (r.matching.runner_up)
     j["runner_up"] = {{"cohomology_map", to_json(*r.matching.runner_up)},
                       {"homology_map", to_json(*r.matching.runner_up_homology_map)},
@@ -225,7 +242,9 @@ std::string result_json(const InferResult& r, const Surface& a, const Surface& b
                        {"columns", columns},
                        {"warnings", r.confidence.warnings}};
   }
-  j["settings"] = {{"objective", to_string(r.objective)}, {"metric", to_string(r.metric)}};
+  j["settings"] = {{"objective", to_string(r.objective)},
+                   {"metric", to_string(r.metric)},
+                   {"orientation", to_string(r.orientation.mode)}};
   j["solver"] = {{"nodes", r.matching.nodes},
                  {"seconds", r.matching.seconds},
                  {"gram", to_json(r.problem.gram)}};

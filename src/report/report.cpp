@@ -173,6 +173,10 @@ void validate(const ReportInputs& in) {
   for (const char* key : {"objective", "lower_bound", "residual_constant", "runner_up_lower_bound"})
     if (r.contains(key) && !r[key].is_number()) throw InputError(key_path(src, key) + ": expected a number");
   if (r.contains("status") && !r["status"].is_string()) throw InputError(key_path(src, "status") + ": expected a string");
+  if (r.contains("orientation") && r["orientation"] != "preserving" && r["orientation"] != "reversing")
+    throw InputError(key_path(src, "orientation") + ": expected \"preserving\" or \"reversing\"");
+  if (r.contains("orientation_evidence") && !r["orientation_evidence"].is_object())
+    throw InputError(key_path(src, "orientation_evidence") + ": expected an object");
   if (r.contains("runner_up") && !r["runner_up"].is_null()) {
     const json& ru = r["runner_up"];
     if (!ru.is_object() || !ru.contains("cohomology_map") || !ru.contains("objective") || !ru["objective"].is_number())

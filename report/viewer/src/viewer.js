@@ -75,6 +75,7 @@ app.append(h('header', {},
   h('h1', {}, meta.title),
   h('span', {}, 'genus ', h('b', {}, String(result.genus))),
   h('span', {}, 'status ', h('span', { id: 'status', class: status === 'optimal' ? 'status-optimal' : 'status-other' }, status)),
+  result.orientation ? h('span', {}, 'orientation ', h('b', { id: 'orientation' }, result.orientation)) : null,
   result.objective !== undefined ? h('span', {}, 'objective ', h('span', { class: 'mono', id: 'objective' }, formatNumber(result.objective, 6))) : null));
 const viewsEl = h('div', { class: 'views' });
 const panel = h('aside', { id: 'panel' });
@@ -405,6 +406,14 @@ panel.append(h('h2', {}, 'Solver'), kvTable('solver', [
   ['residual_constant', result.residual_constant], ['runner_up objective', result.runner_up ? result.runner_up.objective : undefined],
   ['runner_up_lower_bound', result.runner_up_lower_bound], ['nodes', result.solver?.nodes], ['solver seconds', result.solver?.seconds],
   ['objective kind', result.settings?.objective], ['metric', result.settings?.metric]]));
+if (result.orientation_evidence) {
+  // Mᵀ Ω_B M = Ω_A (preserving) or −Ω_A (reversing); the evidence is the other constraint's best answer.
+  const e = result.orientation_evidence;
+  panel.append(h('h2', {}, 'Orientation: ', result.orientation ?? 'unknown'), kvTable('orientation-evidence', [
+    ['mode', e.mode], ['decided', String(e.decided)], ['margin (lattice units)', e.margin],
+    ['other orientation objective', e.other_objective], ['form sign of C', e.form_sign]]));
+  if (!e.decided) panel.append(h('div', { class: 'note', id: 'orientation-undecided' }, 'the data do not decide the orientation'));
+}
 if ('runner_up' in result) {
   if (result.runner_up) {
     const gap = result.runner_up.objective - (result.objective ?? 0);
