@@ -2,6 +2,7 @@
 // of generated surfaces, checked against the homology action computed by mapping the basis loops vertex by vertex.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <queue>
 
 #include "homap/generate.h"
@@ -94,6 +95,33 @@ MatrixXi action_on_homology(const Surface& a, const HomologyBasis& basis_a, cons
   return M;
 }
 
+// Pfaffian of a small antisymmetric integer matrix by expansion along the first row.
+long long pfaffian(const MatrixXi& a) {
+  const Index n = a.rows();
+  if (n == 0) return 1;
+  long long total = 0;
+  for (Index j = 1; j < n; ++j) {
+    if (a(0, j) == 0) continue;
+    std::vector<Index> keep;
+    for (Index k = 1; k < n; ++k)
+      if (k != j) keep.push_back(k);
+    MatrixXi minor(n - 2, n - 2);
+    for (Index r = 0; r < n - 2; ++r)
+      for (Index c = 0; c < n - 2; ++c) minor(r, c) = a(keep[size_t(r)], keep[size_t(c)]);
+    total += (j % 2 ? 1 : -1) * a(0, j) * pfaffian(minor);
+  }
+  return total;
+}
+
+// Pf(M̄ X M̄ᵀ) = det(M̄) Pf(X) with X = ±Ω_A: det M̄ = (±1)^g Pf(Ω_B) / Pf(Ω_A), and C ≈ M̄ has its sign.
+void expect_determinant(const InferResult& r, Orientation o, const std::string& what) {
+  const int g = r.genus;
+  const long long sign = o == Orientation::Reversing && g % 2 ? -1 : 1;
+  const long long expected = sign * pfaffian(r.basis_b.intersection_form) * pfaffian(r.basis_a.intersection_form);
+  EXPECT_EQ(integer_determinant(r.matching.cohomology_map), expected) << what;
+  EXPECT_GT(r.problem.target.determinant() * double(expected), 0) << what << ": det C";
+}
+
 MatrixXi product(const MatrixXi& m, const MatrixXi& omega) { return m.transpose() * omega * m; }
 
 void expect_consistent(const InferResult& r, Orientation expected, const std::string& what) {
@@ -105,8 +133,9 @@ void expect_consistent(const InferResult& r, Orientation expected, const std::st
   EXPECT_EQ(product(M, r.basis_b.intersection_form), sign_a) << "Mᵀ Ω_B M must be ±Ω_A";
   EXPECT_EQ(r.problem.omega_a, sign_a);
   EXPECT_TRUE(is_symplectic(r.matching.cohomology_map, sign_a, r.basis_b.intersection_form));
-  if (r.matching.runner_up)
+  if (r.matching.runner_up) {
     EXPECT_TRUE(is_symplectic(*r.matching.runner_up, sign_a, r.basis_b.intersection_form)) << "runner-up";
+  }
   // The other orientation's best answer satisfies the other constraint.
   ASSERT_TRUE(r.orientation.other_cohomology_map);
   EXPECT_TRUE(is_symplectic(*r.orientation.other_cohomology_map, MatrixXi(-sign_a), r.basis_b.intersection_form));
@@ -137,15 +166,14 @@ TEST_P(FlippedCopy, IsReversingWithTheIdentityAction) {
     EXPECT_TRUE(r.orientation.decided) << what;
     EXPECT_GT(r.orientation.margin, kMinOrientationMargin) << what;
     EXPECT_LT(r.orientation.form_sign, -0.9) << what;
-    // det M̄ = (−1)^g Pf(Ω_B)/Pf(Ω_A) for a reversing map; the unconstrained C has the same sign.
-    EXPECT_EQ(integer_determinant(r.matching.cohomology_map), genus % 2 ? -1 : 1) << what;
-    EXPECT_GT(r.problem.target.determinant() * integer_determinant(r.matching.cohomology_map), 0) << what;
+    expect_determinant(r, Orientation::Reversing, what);
     EXPECT_TRUE(r.confidence.warnings.empty()) << what << ": " << r.confidence.warnings.front();
 
     const InferResult own = infer_homology_map(a, b, *map);
     expect_consistent(own, Orientation::Reversing, what + ", own bases");
     EXPECT_EQ(own.matching.homology_map,
               action_on_homology(a, own.basis_a, b, own.basis_b, identity(a))) << what;
+    expect_determinant(own, Orientation::Reversing, what + ", own bases");
   }
 }
 
@@ -219,10 +247,15 @@ TEST_P(SelfMap, SymmetriesActAsComputedFromTheirLoops) {
     ASSERT_EQ(r.basis_a.intersection_form, r.basis_b.intersection_form);
     const MatrixXi& M = r.matching.homology_map;
     EXPECT_EQ(M, action_on_homology(s, r.basis_a, s, r.basis_b, image)) << what;
+    expect_determinant(r, sym.orientation, what);
     EXPECT_EQ(MatrixXi(M * M), MatrixXi::Identity(n, n)) << what << ": every one is an involution";
-    if (sym.scale == Eigen::Vector3d(1, 1, 1)) EXPECT_EQ(M, MatrixXi::Identity(n, n));
+    if (sym.scale == Eigen::Vector3d(1, 1, 1)) {
+      EXPECT_EQ(M, MatrixXi::Identity(n, n));
+    }
     // z -> −z fixes each hole's loop (in the plane z = 0) and reverses each ring's meridian: eigenvalues ±1, g each.
-    if (sym.scale == Eigen::Vector3d(1, 1, -1)) EXPECT_EQ(M.trace(), 0) << what;
+    if (sym.scale == Eigen::Vector3d(1, 1, -1)) {
+      EXPECT_EQ(M.trace(), 0) << what;
+    }
   }
 }
 
