@@ -65,7 +65,8 @@ inline constexpr double kNearTieEvidence = 3;
 /// satisfies Mᵀ Ω_B M = Ω_A, a reversing one's Mᵀ Ω_B M = −Ω_A (a mirror, a reflection symmetry, a copy with
 /// every face flipped).
 enum class Orientation { Preserving, Reversing };
-/// Auto: solve under both constraints and keep the better answer; the others force one constraint.
+/// Auto: solve under both constraints and keep the better answer if it is better by kMinOrientationMargin, else
+/// the preserving one (with a warning); the others force one constraint.
 enum class OrientationMode { Auto, Preserving, Reversing };
 std::string to_string(Orientation o);                   // "preserving" | "reversing"
 std::string to_string(OrientationMode m);               // "auto" | "preserving" | "reversing"
@@ -83,7 +84,7 @@ struct OrientationEvidence {
   bool other_proven = false;
   std::optional<MatrixXi> other_cohomology_map;  ///< the other orientation's best M̄
   /// (other_lower_bound − objective) / s in lattice units s = det(G)^{1/2g}: negative when the other
-  /// orientation fits the data better (only possible when the orientation was forced).
+  /// orientation fits the data better (a forced orientation, or an undecided one reported as preserving).
   double margin = 0;
   /// ⟨C Ω_A Cᵀ, Ω_B⟩ / ⟨Ω_B, Ω_B⟩ of the unconstrained target C: about +1 for a preserving map, −1 for a
   /// reversing one, near 0 when C has shrunk (degraded maps). Reported, not used for the decision.

@@ -47,6 +47,15 @@ MatchingResult solve(const MatchingProblem& base, Orientation o, const MatchingO
   return solve_symplectic_matching(p, options);
 }
 
+// Certified when positive: no matrix of the rival orientation is nearer than margin·s. Negative: the rival's best
+// found beats the chosen answer by that much. 0 when the bounds overlap (time limit): nothing certified.
+double margin(const MatchingResult& chosen, const MatchingResult& rival) {
+  const double unit = chosen.unit > 0 ? chosen.unit : 1.0;
+  if (rival.lower_bound >= chosen.objective) return (rival.lower_bound - chosen.objective) / unit;
+  if (rival.objective < chosen.objective) return (rival.objective - chosen.objective) / unit;
+  return 0;
+}
+
 }  // namespace
 
 OrientedSolve solve_oriented(const MatchingProblem& problem, const MatchingOptions& options, OrientationMode mode) {
@@ -64,25 +73,23 @@ OrientedSolve solve_oriented(const MatchingProblem& problem, const MatchingOptio
   MatchingResult chosen = solve(problem, first, options);
   MatchingResult rival = solve(problem, other(first), secondary);
   ev.orientation = first;
-  if (mode == OrientationMode::Auto && rival.objective < chosen.objective) {
-    // The form's sign misled (a degraded target): the other orientation wins; solve it again with its runner-up.
-    ev.orientation = other(first);
-    std::swap(chosen, rival);
-    chosen = solve(problem, ev.orientation, options);
+  if (mode == OrientationMode::Auto) {
+    Orientation winner = rival.objective < chosen.objective ? other(first) : first;
+    const double gap = winner == first ? margin(chosen, rival) : margin(rival, chosen);
+    // Without evidence either way, the default is the common case (and the answer of homap before orientations).
+    if (gap < kMinOrientationMargin) winner = Orientation::Preserving;
+    if (winner != first) {
+      // The form's sign misled, or the data do not decide: solve the winner again with its runner-up.
+      ev.orientation = winner;
+      rival = std::move(chosen);
+      chosen = solve(problem, winner, options);
+    }
   }
   ev.other_objective = rival.objective;
   ev.other_lower_bound = rival.lower_bound;
   ev.other_proven = rival.status == MatchingStatus::Optimal;
   ev.other_cohomology_map = rival.cohomology_map;
-  // Certified when positive: no matrix of the other orientation is nearer than margin·s. Negative: the other
-  // orientation's best found beats the answer by that much (forced orientation only).
-  const double unit = chosen.unit > 0 ? chosen.unit : 1.0;
-  if (rival.lower_bound >= chosen.objective)
-    ev.margin = (rival.lower_bound - chosen.objective) / unit;
-  else if (rival.objective < chosen.objective)
-    ev.margin = (rival.objective - chosen.objective) / unit;
-  else
-    ev.margin = 0;  // the bounds overlap (time limit): nothing certified
+  ev.margin = margin(chosen, rival);
   ev.decided = std::abs(ev.margin) >= kMinOrientationMargin;
 
   OrientedSolve out;
@@ -97,10 +104,10 @@ bool orientation_warnings(const OrientationEvidence& e, std::vector<std::string>
   const std::string chosen = to_string(e.orientation), rival = to_string(other(e.orientation));
   if (e.mode == OrientationMode::Auto) {
     if (e.decided) return false;
-    warnings.push_back(fmt::format("the map does not decide the orientation: the best orientation-{} answer is only "
-                                   "{:.3g} lattice units worse than this {} one (at least {:g} needed); the "
-                                   "answer may be its mirror image (force one with --orientation)",
-                                   rival, e.margin, chosen, kMinOrientationMargin));
+    warnings.push_back(fmt::format("the map does not decide the orientation: the best orientation-preserving and "
+                                   "-reversing answers are within {:.3g} lattice units (at least {:g} needed); this "
+                                   "is the {} one, the default without evidence (force one with --orientation)",
+                                   std::abs(e.margin), kMinOrientationMargin, chosen));
     return true;
   }
   if (e.margin <= -kMinOrientationMargin) {

@@ -208,6 +208,8 @@ TEST(Orientation, AMapWithoutInformationLeavesItUndecidedAndSaysSo) {
   const auto map = vertex_map(torus, torus, std::vector<Index>(size_t(torus.num_vertices()), 0));
   const InferResult r = infer_homology_map(torus, torus, *map);
   EXPECT_FALSE(r.orientation.decided);
+  EXPECT_EQ(r.orientation.orientation, Orientation::Preserving) << "the default without evidence";
+  EXPECT_EQ(MatrixXi(product(r.matching.homology_map, r.basis_b.intersection_form)), r.basis_a.intersection_form);
   EXPECT_LT(r.orientation.margin, kMinOrientationMargin);
   EXPECT_EQ(r.confidence.support, Support::Ambiguous);
   bool said = false;

@@ -196,6 +196,12 @@ async function testReport(browser, c) {
       `panel confidence per column ${cf.columns.join(' ')}`);
     check(cf.warnings === c.result.confidence.warnings.length, `panel confidence warnings (${cf.warnings})`);
   }
+  if (c.result.orientation) {
+    const shown = await page.evaluate(() => document.getElementById('orientation')?.textContent);
+    check(shown === c.result.orientation, `header orientation ${shown}`);
+    const rows = await page.evaluate(() => document.querySelectorAll('#orientation-evidence tr').length);
+    check(rows >= 4, `orientation evidence panel (${rows} rows)`);
+  }
   const timings = await page.evaluate(() => document.querySelectorAll('#timings tr').length);
   check(timings === Object.keys(c.result.timings).length, `panel timings (${timings} rows)`);
 
