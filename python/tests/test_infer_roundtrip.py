@@ -180,6 +180,9 @@ def test_landmarks_at_one_end_are_uninformative_and_the_cli_warns(example, tmp_p
     assert r.uninformative_columns == [0, 1, 2, 3]
     assert not r.determined and r.confidence["support"] != "determined"
     assert all(c["support"] != "determined" for c in r.confidence["columns"])
+    # Nor the orientation: the default (preserving) with a warning.
+    assert r.orientation == "preserving" and not r.orientation_evidence["decided"]
+    assert any("does not decide the orientation" in w for w in r.confidence["warnings"])
     assert (r.cohomology_map @ r.intersection_form_a @ r.cohomology_map.T == r.intersection_form_b).all()
     pairs = tmp_path / "pairs.txt"
     pairs.write_text("".join(f"{a} {b}\n" for a, b in zip(ia, ib)))
