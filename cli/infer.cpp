@@ -173,7 +173,9 @@ int run_infer(const InferArgs& o) {
     log(1, fmt::format("[align]     {} ({}), scale {:.4g}, rms residual {:.4g} (rigid {:.4g}, similarity {:.4g})",
                        al->model, al->chosen_automatically ? "chosen by residual" : "as requested", al->scale,
                        al->rms_residual, al->rigid_rms, al->similarity_rms));
-  {
+  if (r.genus == 0) {
+    log(1, "[orientation] nothing to decide (genus 0: the empty map satisfies both constraints)");
+  } else {
     const OrientationEvidence& e = r.orientation;
     log(1, fmt::format("[orientation] {} ({}; the best {} answer: objective {:.6g}, margin {:.3g} lattice units{})",
                        to_string(e.orientation), e.mode == OrientationMode::Auto ? "from the data" : "forced",

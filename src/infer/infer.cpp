@@ -163,6 +163,12 @@ InferResult infer_homology_map(const Surface& /*a*/, const Surface& b, const Pre
     r.matching.cohomology_map = r.matching.homology_map = MatrixXi(0, 0);
     r.matching.proof_seconds = 0;
     r.confidence.support = Support::Determined;
+    // The empty map satisfies both constraints: nothing to decide (docs/orientation.md).
+    r.orientation.mode = options.orientation;
+    r.orientation.orientation =
+        options.orientation == OrientationMode::Reversing ? Orientation::Reversing : Orientation::Preserving;
+    r.orientation.other_proven = r.orientation.decided = true;
+    r.orientation.other_cohomology_map = MatrixXi(0, 0);
     r.timings.total = r.timings.basis + r.timings.harmonic + seconds_since(t_start);
     return r;
   }

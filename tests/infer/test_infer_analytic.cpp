@@ -85,7 +85,10 @@ TEST(Infer, GenusZeroGivesTheEmptyMap) {
   EXPECT_EQ(r.matching.status, MatchingStatus::Optimal);
   EXPECT_EQ(r.confidence.support, Support::Determined);
   EXPECT_EQ(r.map_stats.kind, "v2v");
+  EXPECT_TRUE(r.orientation.decided) << "the empty map satisfies both constraints";
+  EXPECT_TRUE(r.confidence.warnings.empty());
   const nlohmann::json j = nlohmann::json::parse(result_json(r, sphere, sphere));
+  EXPECT_EQ(j["orientation"], "preserving");
   EXPECT_EQ(j["genus"], 0);
   EXPECT_TRUE(j["homology_map"].is_array() && j["homology_map"].empty());
   EXPECT_TRUE(j["basis_a"].empty());

@@ -135,6 +135,8 @@ void expect_consistent(const InferResult& r, Orientation expected, const std::st
   EXPECT_TRUE(is_symplectic(r.matching.cohomology_map, sign_a, r.basis_b.intersection_form));
   if (r.matching.runner_up) {
     EXPECT_TRUE(is_symplectic(*r.matching.runner_up, sign_a, r.basis_b.intersection_form)) << "runner-up";
+    ASSERT_TRUE(r.matching.runner_up_homology_map);
+    EXPECT_EQ(product(*r.matching.runner_up_homology_map, r.basis_b.intersection_form), sign_a) << "runner-up M";
   }
   // The other orientation's best answer satisfies the other constraint.
   ASSERT_TRUE(r.orientation.other_cohomology_map);
