@@ -18,6 +18,8 @@ if(HOMAP_WERROR)
   add_compile_options(-Werror)
 endif()
 
+include(GNUInstallDirs)
+
 # Third-party packages, all from Debian (scripts/install-deps.sh).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
@@ -26,14 +28,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+include(cmake/homap_cholmod.cmake)  # homap::cholmod, shared with the installed package config
+if(NOT HOMAP_CHOLMOD_FOUND)
+  message(FATAL_ERROR "CHOLMOD not found (Debian: libsuitesparse-dev)")
+endif()
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsShiftSolver.h REQUIRED)
-
-add_library(homap_cholmod INTERFACE)
-target_include_directories(homap_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(homap_cholmod INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 
 # One static library per pipeline stage: src/<stage>/ implements include/homap/<stage>.h.
 function(homap_stage NAME)
@@ -41,20 +40,25 @@ function(homap_stage NAME)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${NAME}/*.cpp)
   if(NOT _src)  # a stage still without sources (only during development)
     add_library(homap_${NAME} INTERFACE)
-    target_include_directories(homap_${NAME} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_include_directories(homap_${NAME} INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(homap_${NAME} INTERFACE Eigen3::Eigen ${ARG_DEPS})
-    return()
+  else()
+    add_library(homap_${NAME} STATIC ${_src})
+    target_include_directories(homap_${NAME} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_link_libraries(homap_${NAME} PUBLIC Eigen3::Eigen ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+    target_compile_features(homap_${NAME} PUBLIC cxx_std_${CMAKE_CXX_STANDARD})
   endif()
-  add_library(homap_${NAME} STATIC ${_src})
-  target_include_directories(homap_${NAME} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(homap_${NAME} PUBLIC Eigen3::Eigen ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  set_target_properties(homap_${NAME} PROPERTIES EXPORT_NAME ${NAME})  # homap::<stage> when installed
+  set_property(GLOBAL APPEND PROPERTY HOMAP_STAGE_TARGETS homap_${NAME})
 endfunction()
 
 homap_stage(surface)                                                        # immutable halfedge surface
 homap_stage(io        DEPS homap_surface PRIVATE_DEPS OpenMeshCore)         # OBJ/OFF/PLY, loop files
 homap_stage(generate  DEPS homap_surface PRIVATE_DEPS OpenMeshCore OpenMeshTools) # procedural surfaces
-homap_stage(operators DEPS homap_surface homap_cholmod)                     # cotan Laplacian, mass, Cholesky
+homap_stage(operators DEPS homap_surface homap::cholmod)                    # cotan Laplacian, mass, Cholesky
 homap_stage(homology  DEPS homap_surface)                                   # tree-cotree basis, intersection form
 homap_stage(harmonic  DEPS homap_homology homap_operators)                  # harmonic cohomology basis, potentials
 homap_stage(paths     DEPS homap_homology PRIVATE_DEPS fmt::fmt)            # homology-constrained shortest loops, transfer
@@ -68,12 +72,15 @@ include(report/viewer/viewer.cmake)                                         # th
 add_library(homap INTERFACE)
 target_link_libraries(homap INTERFACE homap_surface homap_io homap_generate homap_operators homap_homology
                       homap_harmonic homap_matching homap_maps homap_degrade homap_infer homap_report homap_paths)
+add_library(homap::homap ALIAS homap)
 
 # The command-line tool: cli/main.cpp dispatches to one file per subcommand.
 file(GLOB HOMAP_CLI_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(homap_cli ${HOMAP_CLI_SRC})
 set_target_properties(homap_cli PROPERTIES OUTPUT_NAME homap)
 target_link_libraries(homap_cli PRIVATE homap CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+
+include(cmake/install.cmake)  # cmake --install: headers, libraries, the executable, homapConfig.cmake
 
 if(HOMAP_BUILD_TESTS)
   enable_testing()

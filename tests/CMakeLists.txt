@@ -42,3 +42,23 @@ foreach(_case ${_adversarial})
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/adversarial)
   set_tests_properties(${_name} PROPERTIES LABELS adversarial ENVIRONMENT "HOMAP_CLI=$<TARGET_FILE:homap_cli>")
 endforeach()
+
+# Installed-tree consumer (tests/install): cmake --install into a fresh prefix, then a project outside the tree
+# finds it with find_package(homap), links homap::homap and runs.
+option(HOMAP_TEST_INSTALL "Test the installed tree with a consumer project" ON)
+if(HOMAP_TEST_INSTALL)
+  add_test(NAME install_consumer
+           COMMAND ${CMAKE_COMMAND} -DHOMAP_BUILD_DIR=${CMAKE_BINARY_DIR}
+                   -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-consumer -DGENERATOR=${CMAKE_GENERATOR}
+                   -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+  set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 600)
+endif()
+if(HOMAP_TEST_INSTALL AND HOMAP_BUILD_PYTHON)
+  add_test(NAME pip_install COMMAND /usr/bin/python3 -m pytest -q -rs -p no:cacheprovider
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/install/test_pip_install.py
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(pip_install PROPERTIES LABELS install TIMEOUT 600 SKIP_REGULAR_EXPRESSION "[0-9]+ skipped"
+                       ENVIRONMENT "HOMAP_CMAKE_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endif()

@@ -1,13 +1,11 @@
 // `homap basis` end to end: output JSON on a generated torus file and a reference mesh, usage errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "cli/cli_harness.h"
 #include "homap/io.h"
 #include "test_meshes.h"
 
@@ -16,32 +14,12 @@ namespace fs = std::filesystem;
 namespace homap {
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
+using Result = test::CliRun;
+using test::read_text;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class BasisCli : public ::testing::Test {
+class BasisCli : public test::CliTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "homap-basis-XXXXXX").string();
-    dir_ = mkdtemp(pattern.data());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  Result run(const std::string& args) {
-    const std::string command = std::string(HOMAP_CLI_PATH) + " basis " + args + " > " + (dir_ / "out").string() +
-                                " 2> " + (dir_ / "err").string();
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "out"), slurp(dir_ / "err")};
-  }
-  fs::path dir_;
+  Result run(const std::string& args) const { return CliTest::run("basis " + args); }
 };
 
 // Checks the JSON contract: closed vertex loops along edges, antisymmetric unimodular-looking Ω of size 2g.
@@ -69,7 +47,7 @@ TEST_F(BasisCli, TorusFileWithRootAndLoops) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("genus 1, 84 vertices, 252 edges, 168 faces"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("co-closedness"), std::string::npos);
-  const nlohmann::json json = nlohmann::json::parse(slurp(json_path));
+  const nlohmann::json json = nlohmann::json::parse(read_text(json_path));
   expect_valid_basis_json(torus, json);
   EXPECT_EQ(json.at("root").get<int>(), 5);
   EXPECT_EQ(json.at("basis")[0][0].get<int>(), 5);
@@ -78,7 +56,7 @@ TEST_F(BasisCli, TorusFileWithRootAndLoops) {
   std::ofstream(dir_ / "loops.txt") << "# longitude, meridian\n0 7 14 21 28 35 42 49 56 63 70 77\n0 1 2 3 4 5 6 0\n";
   const Result user = run(mesh + " --loops " + (dir_ / "loops.txt").string() + " -o " + json_path);
   ASSERT_EQ(user.exit_code, 0) << user.err;
-  const nlohmann::json user_json = nlohmann::json::parse(slurp(json_path));
+  const nlohmann::json user_json = nlohmann::json::parse(read_text(json_path));
   expect_valid_basis_json(torus, user_json);
   EXPECT_EQ(user_json.at("intersection_form"), nlohmann::json::parse("[[0, 1], [-1, 0]]"));
   EXPECT_EQ(user_json.at("basis")[1].size(), 7u);  // the repeated closing vertex was dropped
@@ -90,7 +68,7 @@ TEST_F(BasisCli, ReferenceMesh) {
   const Result r = run(mesh + " -q -o " + json_path);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
-  expect_valid_basis_json(read_surface(mesh), nlohmann::json::parse(slurp(json_path)));
+  expect_valid_basis_json(read_surface(mesh), nlohmann::json::parse(read_text(json_path)));
 }
 
 TEST_F(BasisCli, UsageAndInputErrorsExitWith2AndWriteNothing) {

@@ -1,66 +1,42 @@
 // `homap example` + `homap infer` end to end through the executable: a valid result file on success, exit code 2,
 // a message naming the problem and no output file on bad usage or input.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+
+#include "cli/cli_harness.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandResult {
-  int exit_code;
-  std::string err;
-};
-
-CommandResult homap_cli(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string command = std::string(HOMAP_CLI_PATH) + " " + args + " >/dev/null 2>" + err.string();
-  const int status = std::system(command.c_str());
-  std::ifstream in(err);
-  std::stringstream text;
-  text << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
+using CommandResult = homap::test::CliRun;
+using homap::test::product;
+using homap::test::transpose;
+using homap::test::run_cli;
 
 class InferCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("homap_infer_cli_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    ASSERT_EQ(homap_cli("example --out " + dir_.string() + " --vertices-a 1500 --vertices-b 2500", dir_).exit_code, 0);
+    ASSERT_EQ(run_cli("example --out " + dir_.string() + " --vertices-a 1500 --vertices-b 2500", dir_).exit_code, 0);
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   static std::string in(const std::string& name) { return (dir_ / name).string(); }
   static inline fs::path dir_;
 };
 
-using Matrix = std::vector<std::vector<long long>>;
-Matrix product(const Matrix& x, const Matrix& y) {
-  Matrix z(x.size(), std::vector<long long>(y[0].size(), 0));
-  for (size_t i = 0; i < x.size(); ++i)
-    for (size_t k = 0; k < y.size(); ++k)
-      for (size_t j = 0; j < y[0].size(); ++j) z[i][j] += x[i][k] * y[k][j];
-  return z;
-}
-Matrix transpose(const Matrix& x) {
-  Matrix t(x[0].size(), std::vector<long long>(x.size()));
-  for (size_t i = 0; i < x.size(); ++i)
-    for (size_t j = 0; j < x[0].size(); ++j) t[j][i] = x[i][j];
-  return t;
-}
+using Matrix = homap::test::IntMatrix;
 
 }  // namespace
 
 TEST_F(InferCli, WritesASymplecticResult) {
   const fs::path out = dir_ / "result.json";
   const CommandResult r =
-      homap_cli("infer " + in("A.obj") + " " + in("B.obj") + " --vtpm " + in("twist.vtpm") + " -o " + out.string(), dir_);
+      run_cli("infer " + in("A.obj") + " " + in("B.obj") + " --vtpm " + in("twist.vtpm") + " -o " + out.string(), dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream file(out);
   const nlohmann::json j = nlohmann::json::parse(file);
@@ -74,12 +50,12 @@ TEST_F(InferCli, WritesASymplecticResult) {
 
 TEST_F(InferCli, TwistChangesTheResult) {
   const fs::path plain = dir_ / "plain";
-  ASSERT_EQ(homap_cli("example --twists 0 --out " + plain.string() + " --vertices-a 1500 --vertices-b 2500", dir_)
+  ASSERT_EQ(run_cli("example --twists 0 --out " + plain.string() + " --vertices-a 1500 --vertices-b 2500", dir_)
                 .exit_code,
             0);
   const auto matrix = [&](const fs::path& d) {
     const fs::path out = d / "r.json";
-    EXPECT_EQ(homap_cli("infer " + (d / "A.obj").string() + " " + (d / "B.obj").string() + " --vtpm " +
+    EXPECT_EQ(run_cli("infer " + (d / "A.obj").string() + " " + (d / "B.obj").string() + " --vtpm " +
                             (d / "twist.vtpm").string() + " -q -o " + out.string(),
                         dir_)
                   .exit_code,
@@ -110,7 +86,7 @@ TEST_F(InferCli, BadUsageAndInputExitWithTwoAndWriteNothing) {
   };
   std::ofstream(in("short.p2p")) << "0\n1\n2\n";
   for (const Case& c : cases) {
-    const CommandResult r = homap_cli("infer " + c.args, dir_);
+    const CommandResult r = run_cli("infer " + c.args, dir_);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args;

@@ -1,45 +1,19 @@
 // Runs the homap binary on every bad-input file of tests/data: exit code 2, a message naming the element,
 // and no output file.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "cli/cli_harness.h"
 #include "homap/io.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int exit_code;
-  std::string err;
-};
-
-/// Runs `homap <args>` with stdout discarded and stderr captured.
-RunResult run_homap(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string command = std::string(HOMAP_CLI_PATH) + " " + args + " > /dev/null 2> " + err.string();
-  const int status = std::system(command.c_str());
-  std::ifstream in(err);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(err);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
-
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "homap-cli-XXXXXX").string();
-    dir_ = mkdtemp(pattern.data());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using RunResult = homap::test::CliRun;
+using homap::test::CliTest;
+using homap::test::run_cli;
 
 std::string data(const std::string& name) { return std::string(HOMAP_TEST_DATA) + "/" + name; }
 
@@ -68,7 +42,7 @@ TEST_F(CliTest, BasisRejectsEveryBadInputWithExitCode2AndNoOutput) {
   };
   for (const auto& [file, element] : cases) {
     const fs::path out = dir_ / "out.json";
-    const RunResult r = run_homap("basis " + data(file) + " -o " + out.string(), dir_);
+    const RunResult r = run_cli("basis " + data(file) + " -o " + out.string(), dir_);
     EXPECT_EQ(r.exit_code, 2) << file << ": " << r.err;
     EXPECT_NE(r.err.find(element), std::string::npos) << file << ": " << r.err;
     EXPECT_NE(r.err.find(file), std::string::npos) << "the message should name the file: " << r.err;
@@ -80,7 +54,7 @@ TEST_F(CliTest, BasisRejectsEveryBadInputWithExitCode2AndNoOutput) {
 TEST_F(CliTest, GenerateWritesAReadableSurfaceOfTheRequestedGenus) {
   for (const std::string ext : {"obj", "off", "ply"}) {
     const fs::path out = dir_ / ("g3." + ext);
-    const RunResult r = run_homap("generate --genus 3 --family plate --resolution 2000 -o " + out.string(), dir_);
+    const RunResult r = run_cli("generate --genus 3 --family plate --resolution 2000 -o " + out.string(), dir_);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const homap::Surface s = homap::read_surface(out.string());
     EXPECT_EQ(s.genus(), 3);
@@ -99,7 +73,7 @@ TEST_F(CliTest, GenerateUsageErrorsExit2WithoutOutput) {
                              "generate --genus 2 -o " + (dir_ / "x.stl").string(),
                              "generate --genus 2 -o " + (dir_ / "no" / "dir.obj").string()};
   for (const std::string& args : bad) {
-    const RunResult r = run_homap(args, dir_);
+    const RunResult r = run_cli(args, dir_);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_FALSE(r.err.empty()) << args;
     EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 0) << args;

@@ -1,50 +1,25 @@
 // homap solve: a planted genus-2 instance round trip (result verified here by integer arithmetic) and every
 // bad-input path (exit 2, a message naming the key, no output file).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
-#include <sstream>
+
+#include "cli/cli_harness.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string err;
-};
+using homap::test::CliRun;
+using homap::test::run_cli;
 
-CliRun homap(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string command = std::string(HOMAP_CLI_PATH) + " " + args + " > " + (dir / "stdout.txt").string() +
-                              " 2> " + err.string();
-  const int status = std::system(command.c_str());
-  std::ifstream in(err);
-  std::stringstream text;
-  text << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
-
-using Mat = std::vector<std::vector<long long>>;
-
-Mat mul(const Mat& A, const Mat& B) {
-  Mat P(A.size(), std::vector<long long>(B[0].size(), 0));
-  for (size_t i = 0; i < A.size(); ++i)
-    for (size_t j = 0; j < B[0].size(); ++j)
-      for (size_t k = 0; k < B.size(); ++k) P[i][j] += A[i][k] * B[k][j];
-  return P;
-}
-Mat transpose(const Mat& A) {
-  Mat T(A[0].size(), std::vector<long long>(A.size()));
-  for (size_t i = 0; i < A.size(); ++i)
-    for (size_t j = 0; j < A[0].size(); ++j) T[j][i] = A[i][j];
-  return T;
-}
+using Mat = homap::test::IntMatrix;
+using homap::test::product;
+using homap::test::transpose;
 
 const Mat J = {{0, 0, 1, 0}, {0, 0, 0, 1}, {-1, 0, 0, 0}, {0, -1, 0, 0}};
 // A symplectic matrix (M J Mᵀ = J): product of transvections, checked in the test.
@@ -63,25 +38,19 @@ json instance() {
   return {{"gram", gram}, {"target", target}, {"omega_a", J}, {"omega_b", J}};
 }
 
-class SolveCli : public ::testing::Test {
+class SolveCli : public homap::test::CliTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "homap-solve-XXXXXX").string();
-    dir_ = mkdtemp(pattern.data());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const json& doc, const std::string& name = "instance.json") {
     std::ofstream(dir_ / name) << doc.dump();
     return dir_ / name;
   }
-  fs::path dir_;
 };
 
 TEST_F(SolveCli, SolvesPlantedInstanceAndWritesAllKeys) {
-  ASSERT_EQ(mul(mul(planted, J), transpose(planted)), J);
+  ASSERT_EQ(product(product(planted, J), transpose(planted)), J);
   const fs::path in = write(instance());
   const fs::path out = dir_ / "result.json";
-  const CliRun r = homap("solve " + in.string() + " -o " + out.string() + " --time-limit 10", dir_);
+  const CliRun r = run_cli("solve " + in.string() + " -o " + out.string() + " --time-limit 10", dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   json res = json::parse(std::ifstream(out));
   for (const char* key : {"cohomology_map", "homology_map", "objective", "lower_bound", "status", "nodes",
@@ -92,20 +61,21 @@ TEST_F(SolveCli, SolvesPlantedInstanceAndWritesAllKeys) {
   const Mat M = res["cohomology_map"].get<Mat>();
   const Mat H = res["homology_map"].get<Mat>();
   EXPECT_EQ(M, planted);
-  EXPECT_EQ(mul(mul(M, J), transpose(M)), J);
-  EXPECT_EQ(mul(transpose(M), H), (Mat{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}));  // H = M^{-T}
+  EXPECT_EQ(product(product(M, J), transpose(M)), J);
+  EXPECT_EQ(product(transpose(M), H), (Mat{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}));  // H = M^{-T}
   EXPECT_EQ(res["status"], "optimal");
   EXPECT_NEAR(res["objective"].get<double>(), res["lower_bound"].get<double>(), 1e-9);
   EXPECT_GT(res["nodes"].get<long long>(), 0);
   if (!res["runner_up"].is_null()) {
     const Mat R = res["runner_up"]["cohomology_map"].get<Mat>();
     EXPECT_NE(R, M);
-    EXPECT_EQ(mul(mul(R, J), transpose(R)), J);
+    EXPECT_EQ(product(product(R, J), transpose(R)), J);
     EXPECT_GE(res["runner_up"]["objective"].get<double>(), res["objective"].get<double>());
   }
   // Without -o the same JSON goes to stdout.
-  ASSERT_EQ(homap("solve " + in.string(), dir_).exit_code, 0);
-  json again = json::parse(std::ifstream(dir_ / "stdout.txt"));
+  const CliRun to_stdout = run_cli("solve " + in.string(), dir_);
+  ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
+  json again = json::parse(to_stdout.out);
   EXPECT_EQ(again["cohomology_map"], res["cohomology_map"]);
 }
 
@@ -131,19 +101,19 @@ TEST_F(SolveCli, BadInputsExitTwoWithoutOutput) {
     c.edit(doc);
     const fs::path in = write(doc, c.name + ".json");
     const fs::path out = dir_ / (c.name + ".out.json");
-    const CliRun r = homap("solve " + in.string() + " -o " + out.string(), dir_);
+    const CliRun r = run_cli("solve " + in.string() + " -o " + out.string(), dir_);
     EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.name << ": " << r.err;
     EXPECT_NE(r.err.find(in.filename().string()), std::string::npos) << c.name << ": " << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.name;
   }
   std::ofstream(dir_ / "broken.json") << "{\"gram\": [[1, 0], [0";
-  EXPECT_EQ(homap("solve " + (dir_ / "broken.json").string(), dir_).exit_code, 2);
-  EXPECT_EQ(homap("solve " + (dir_ / "absent.json").string(), dir_).exit_code, 2);
-  EXPECT_EQ(homap("solve " + write(instance()).string() + " --time-limit -1", dir_).exit_code, 2);
-  EXPECT_EQ(homap("solve " + write(instance()).string() + " --threads -1", dir_).exit_code, 2);
-  EXPECT_EQ(homap("solve " + write(instance()).string() + " --threads two", dir_).exit_code, 2);
-  const CliRun many = homap("solve " + write(instance()).string() + " --threads 5000", dir_);
+  EXPECT_EQ(run_cli("solve " + (dir_ / "broken.json").string(), dir_).exit_code, 2);
+  EXPECT_EQ(run_cli("solve " + (dir_ / "absent.json").string(), dir_).exit_code, 2);
+  EXPECT_EQ(run_cli("solve " + write(instance()).string() + " --time-limit -1", dir_).exit_code, 2);
+  EXPECT_EQ(run_cli("solve " + write(instance()).string() + " --threads -1", dir_).exit_code, 2);
+  EXPECT_EQ(run_cli("solve " + write(instance()).string() + " --threads two", dir_).exit_code, 2);
+  const CliRun many = run_cli("solve " + write(instance()).string() + " --threads 5000", dir_);
   EXPECT_EQ(many.exit_code, 2);
   EXPECT_NE(many.err.find("not in range 0 to 1024"), std::string::npos) << many.err;
 }
@@ -153,7 +123,7 @@ TEST_F(SolveCli, ThreadCountGivesTheSameResult) {
   json results[2];
   for (int t = 0; t < 2; ++t) {
     const fs::path out = dir_ / ("result" + std::to_string(t) + ".json");
-    const CliRun r = homap("solve " + in.string() + " -o " + out.string() + " --threads " + std::to_string(t + 1), dir_);
+    const CliRun r = run_cli("solve " + in.string() + " -o " + out.string() + " --threads " + std::to_string(t + 1), dir_);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     results[t] = json::parse(std::ifstream(out));
   }

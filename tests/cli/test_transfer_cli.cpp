@@ -1,15 +1,13 @@
 // `homap transfer` end to end on a grid torus with hand-written result.json files: image classes checked by
 // winding numbers (independent of the library's homology code), analytic lengths, and every bad-input path.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "cli/cli_harness.h"
 #include "homap/io.h"
 #include "test_meshes.h"
 
@@ -20,17 +18,7 @@ namespace {
 
 constexpr int kNu = 12, kNv = 6;
 
-struct Result {
-  int exit_code;
-  std::string err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using Result = test::CliRun;
 
 Index vid(int i, int j) { return ((i % kNu + kNu) % kNu) * kNv + ((j % kNv + kNv) % kNv); }
 
@@ -47,11 +35,10 @@ std::pair<int, int> windings(const std::vector<Index>& loop) {
   return {di / kNu, dj / kNv};
 }
 
-class TransferCli : public ::testing::Test {
+class TransferCli : public test::CliTest {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "homap-transfer-XXXXXX").string();
-    dir_ = mkdtemp(pattern.data());
+    CliTest::SetUp();
     torus_ = test::grid_torus(kNu, kNv);
     write_mesh((dir_ / "torus.obj").string(), torus_.V(), torus_.F());
     const Surface other = test::grid_torus(kNu + 2, kNv);  // a second torus for a wrong-mesh error
@@ -59,8 +46,6 @@ class TransferCli : public ::testing::Test {
     for (int i = 0; i < kNu; ++i) equator_.push_back(vid(i, kNv / 2));
     for (int j = 0; j < kNv; ++j) meridian_.push_back(vid(0, j));
   }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string write_result(const std::vector<std::vector<int>>& m) {
     nlohmann::json j;
     j["genus"] = 1;
@@ -71,16 +56,10 @@ class TransferCli : public ::testing::Test {
     std::ofstream(path) << j.dump();
     return path;
   }
-  Result run(const std::string& args) {
-    const std::string command =
-        std::string(HOMAP_CLI_PATH) + " transfer " + args + " > /dev/null 2> " + (dir_ / "err").string();
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "err")};
-  }
+  Result run(const std::string& args) const { return CliTest::run("transfer " + args); }
   std::string out() const { return (dir_ / "loops_b.txt").string(); }
   std::string meshes() const { return (dir_ / "torus.obj").string() + " " + (dir_ / "torus.obj").string(); }
 
-  fs::path dir_;
   Surface torus_ = test::grid_torus(3, 3);
   std::vector<Index> equator_, meridian_;
 };
