@@ -25,16 +25,16 @@
 #include "homap/homology.h"
 #include "homap/io.h"
 #include "homap/operators.h"
+#include "measure.h"
 
 extern char** environ;
 
 using namespace homap;
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::seconds_since;
 namespace fs = std::filesystem;
 
 namespace {
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Peak resident memory since the last reset (Linux: writing 5 to clear_refs resets VmHWM).
 void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }

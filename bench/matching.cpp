@@ -15,25 +15,15 @@
 #include <vector>
 
 #include "cell_args.h"
+#include "measure.h"
 #include "homap/matching.h"
 #include "homap/testing.h"
 
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-double maximum(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
-
-std::string ms(double seconds) {
-  char buf[32];
-  if (seconds < 1) std::snprintf(buf, sizeof buf, "%.1f ms", seconds * 1e3);
-  else std::snprintf(buf, sizeof buf, "%.2f s", seconds);
-  return buf;
-}
+using homap::bench::maximum;
+using homap::bench::median;
+const auto ms = homap::bench::format_seconds;
 
 }  // namespace
 

@@ -11,16 +11,14 @@
 
 #include "homap/io.h"
 #include "homap/paths.h"
+#include "measure.h"
 
 namespace {
 
 // Process CPU time: the searches are single-threaded, and CPU time is robust to other load on a shared machine.
 double cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
-double median(std::vector<double> x) {
-  std::sort(x.begin(), x.end());
-  return x[x.size() / 2];
-}
+using homap::bench::median;
 
 struct Measurement {
   double seconds = 0, length = 0;

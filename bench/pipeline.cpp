@@ -13,16 +13,14 @@
 #include "homap/infer.h"
 #include "homap/io.h"
 #include "homap/maps.h"
+#include "measure.h"
 #include "reference_pairs.h"
 
 using namespace homap;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+using bench::median;
 
 }  // namespace
 

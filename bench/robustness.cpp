@@ -30,12 +30,14 @@
 #include "homap/infer.h"
 #include "homap/io.h"
 #include "homap/maps.h"
+#include "measure.h"
 
 using namespace homap;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::seconds_since;
 
 struct DensePair {
   std::string name, a, b, vtpm;  // vtpm empty: closest-point projection of A onto B
@@ -201,7 +203,7 @@ int main(int argc, char** argv) {
     d.dense = *map->correspondences();
     d.truth = infer_homology_map(*d.a, *d.b, *d.prepared, *map, infer_options).matching.homology_map;
   }
-  std::printf("setup %.1f s (%zu pairs)\n", std::chrono::duration<double>(Clock::now() - t_setup).count(),
+  std::printf("setup %.1f s (%zu pairs)\n", seconds_since(t_setup),
               chosen.size());
 
   std::vector<Run> runs;
@@ -253,13 +255,13 @@ int main(int argc, char** argv) {
         run.failed = true;
         run.error = e.what();
       }
-      run.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      run.seconds = seconds_since(t0);
     }
   };
   std::vector<std::thread> pool;
   for (int w = 0; w < args.workers; ++w) pool.emplace_back(work);
   for (auto& t : pool) t.join();
-  const double sweep_seconds = std::chrono::duration<double>(Clock::now() - t_sweep).count();
+  const double sweep_seconds = seconds_since(t_sweep);
 
   // Tables.
   int wrong_determined = 0, wrong = 0, correct_below = 0, correct_below_determined = 0;

@@ -110,7 +110,6 @@ const Registration registration{Command{
       sub.add_option("-o,--output", args->output,
                      "write JSON: genus, basis (closed vertex sequences, first vertex not repeated), "
                      "intersection_form, residuals");
-      sub.add_flag_callback("-q,--quiet", [] { Log::level = 0; }, "no timing line on stderr");
       return [args] { return run(*args); };
     }}};
 

@@ -21,7 +21,8 @@ struct Registration {
   explicit Registration(Command c) { registry().push_back(std::move(c)); }
 };
 
-/// Progress and log lines go to stderr; `quiet` silences info, `verbose` enables debug lines.
+/// Progress and log lines go to stderr. Every subcommand takes -q/--quiet (silences info) and -v/--verbose
+/// (enables debug lines), parsed once in main.cpp; quiet wins over verbose.
 struct Log {
   static inline int level = 1;  // 0 quiet, 1 info, 2 verbose
 };

@@ -32,7 +32,6 @@ struct InferArgs {
   double time_limit = 60;
   std::string smoothness = "auto";
   int threads = 0;
-  bool quiet = false, verbose = false;
 };
 
 double since(std::chrono::steady_clock::time_point t0) {
@@ -114,7 +113,7 @@ std::unique_ptr<InputMap> make_map(const InferArgs& o, const Surface& a, const S
 }
 
 int run_infer(const InferArgs& o) {
-  const int level = o.quiet ? 0 : (o.verbose ? 2 : 1);
+  const int level = Log::level;
   auto log = [&](int min_level, const std::string& line) {
     if (level >= min_level) std::cerr << line << std::endl;
   };
@@ -300,8 +299,6 @@ const Registration registration{Command{
                      "cross-validation) or a number in (0, 1e6]")
           ->check(auto_or_finite_in(0, limits::kMaxSmoothness));
       sub.add_option("--report", o->report, "also write a self-contained interactive HTML report");
-      sub.add_flag("-q,--quiet", o->quiet, "no progress output");
-      sub.add_flag("-v,--verbose", o->verbose, "more progress output");
       return [o] { return run_infer(*o); };
     }}};
 

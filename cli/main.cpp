@@ -19,9 +19,12 @@ int main(int argc, char** argv) {
   auto& commands = registry();
   std::sort(commands.begin(), commands.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
   std::function<int()> action;
+  bool quiet = false, verbose = false;
   for (auto& c : commands) {
     CLI::App* sub = app.add_subcommand(c.name, c.description);
     auto run = c.setup(*sub);
+    sub->add_flag("-q,--quiet", quiet, "no progress output on stderr");
+    sub->add_flag("-v,--verbose", verbose, "more progress output on stderr");
     sub->callback([&action, run] { action = run; });
   }
   try {
@@ -30,6 +33,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  Log::level = quiet ? 0 : (verbose ? 2 : 1);
   try {
     return action ? action() : 2;
   } catch (const homap::InputError& e) {

@@ -169,7 +169,6 @@ const Registration registration{Command{
     "Map loops on A through an inferred homology map: shortest loops on B in the image classes",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<TransferArgs>();
-      auto quiet = std::make_shared<bool>(false);
       sub.add_option("result", args->result, "result.json written by `homap infer`")->required();
       sub.add_option("mesh_a", args->mesh_a, "mesh A (the one the result's basis_a lives on)")->required();
       sub.add_option("mesh_b", args->mesh_b, "mesh B")->required();
@@ -179,11 +178,7 @@ const Registration registration{Command{
                      "start vertices tried per loop; 0 = all crossing vertices, provably shortest (slower)")
           ->check(CLI::NonNegativeNumber);
       sub.add_option("-o,--output", args->output, "output loops file on B")->required();
-      sub.add_flag("-q,--quiet", *quiet, "no progress on stderr");
-      return [args, quiet] {
-        if (*quiet) Log::level = 0;
-        return run(*args);
-      };
+      return [args] { return run(*args); };
     }}};
 
 }  // namespace

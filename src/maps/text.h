@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/numbers.h"
+#include "common/text.h"
 #include "homap/error.h"
 #include "homap/io.h"
 #include "homap/surface.h"
@@ -16,6 +17,9 @@ namespace homap::maps_detail {
 /// Reads a text file line by line, skipping blank lines and '#' comments; errors are "<path>:<line>: what".
 class TextLines {
  public:
+  /// Values are separated by blanks or commas (CSV-style rows).
+  static constexpr common::Separators kSeparators{" \t\r,"};
+
   explicit TextLines(std::string path, char comment = '#') : path_(std::move(path)), comment_(comment) {
     check_input_file(path_);
     in_.open(path_);
@@ -25,19 +29,12 @@ class TextLines {
   /// Next non-empty line split into tokens; false at the end of the file.
   bool next(std::vector<std::string_view>& tokens) {
     while (std::getline(in_, line_)) {
-      if (++number_ == 1 && line_.rfind("\xEF\xBB\xBF", 0) == 0) line_.erase(0, 3);  // UTF-8 byte order mark
-      if (const auto c = line_.find(comment_); c != std::string::npos) line_.resize(c);
+      std::string_view line(line_);
+      if (++number_ == 1) line = common::skip_byte_order_mark(line);
+      if (const auto c = line.find(comment_); c != std::string_view::npos) line = line.substr(0, c);
       tokens.clear();
-      std::string_view rest(line_);
-      while (true) {
-        const auto b = rest.find_first_not_of(" \t\r,");
-        if (b == std::string_view::npos) break;
-        rest.remove_prefix(b);
-        const auto e = rest.find_first_of(" \t\r,");
-        tokens.push_back(rest.substr(0, e));
-        if (e == std::string_view::npos) break;
-        rest.remove_prefix(e);
-      }
+      common::Tokens split(line, kSeparators);
+      for (std::string_view token; split.next(token);) tokens.push_back(token);
       if (!tokens.empty()) return true;
     }
     if (in_.bad()) throw InputError(path_ + ": read error");

@@ -285,13 +285,13 @@ void for_each_step(const Surface& s, const SurfaceGraph& graph, const PeriodCoch
 }  // namespace
 
 std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGraph& graph,
-                                              const PeriodCochains& cochains, Index from, Index to,
-                                              const Eigen::VectorXi& target_periods,
-                                              const std::vector<double>& lower_bound_to_goal,
-                                              const std::vector<double>& to_support,
-                                              const std::vector<char>& excluded, double length_bound,
-                                              std::size_t max_states, const std::string& what,
-                                              LoopSearchStats* stats) {
+                                              const PeriodCochains& cochains, const CoverSearchQuery& query) {
+  const Index from = query.from, to = query.to;
+  const Eigen::VectorXi& target_periods = query.target_periods;
+  const std::vector<double>& lower_bound_to_goal = query.lower_bound_to_goal;
+  const std::vector<double>& to_support = query.to_support;
+  const std::vector<char>& excluded = query.excluded;
+  const double length_bound = query.length_bound;
   const int n = int(target_periods.size());
   PeriodTable periods(n, target_periods);
   // A* bound: plain distance to the goal, and for every period still wrong the detour through its support.
@@ -306,7 +306,7 @@ std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGra
   };
   const int zero = periods.intern(std::vector<int>(n, 0));
   const int target = periods.intern(std::vector<int>(target_periods.data(), target_periods.data() + n));
-  StateStore states(s, max_states, what, stats);
+  StateStore states(s, query.max_states, query.what, query.stats);
 
   using Item = std::pair<double, std::int32_t>;  // (dist + lower bound, state)
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;

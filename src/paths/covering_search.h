@@ -37,17 +37,23 @@ struct CoverSearchResult {
   std::size_t states = 0;  ///< covering-graph states created
 };
 
-/// Shortest path from (from, 0) to (to, target_periods) on the cover. `lower_bound_to_goal` are surface distances
-/// to `to`; `to_support` is support_distances (or empty to use only the plain distance bound). Vertices flagged in `excluded` are not entered (except `from`/`to`). Returns nullopt when no such
-/// path is shorter than `length_bound`. Throws NumericalError after `max_states` states, naming `what`.
+/// One search of cover_search.
+struct CoverSearchQuery {
+  Index from = -1, to = -1;
+  Eigen::VectorXi target_periods;           ///< the periods of the path sought
+  std::vector<double> lower_bound_to_goal;  ///< surface distances to `to`
+  std::vector<double> to_support;           ///< support_distances, or empty for the plain distance bound only
+  std::vector<char> excluded;               ///< per vertex: not entered (except `from`/`to`)
+  double length_bound = std::numeric_limits<double>::infinity();  ///< only shorter paths are found
+  std::size_t max_states = 0;               ///< NumericalError beyond this many states, naming `what`
+  std::string what;
+  LoopSearchStats* stats = nullptr;
+};
+
+/// Shortest path from (from, 0) to (to, target_periods) on the cover, A* with the query's bounds. Returns
+/// nullopt when no such path is shorter than `length_bound`.
 std::optional<CoverSearchResult> cover_search(const Surface& s, const SurfaceGraph& graph,
-                                              const PeriodCochains& cochains, Index from, Index to,
-                                              const Eigen::VectorXi& target_periods,
-                                              const std::vector<double>& lower_bound_to_goal,
-                                              const std::vector<double>& to_support,
-                                              const std::vector<char>& excluded, double length_bound,
-                                              std::size_t max_states, const std::string& what,
-                                              LoopSearchStats* stats);
+                                              const PeriodCochains& cochains, const CoverSearchQuery& query);
 
 /// Shortest closed loop from (start, 0) to (start, target_periods), by a bidirectional search that uses the cover's
 /// deck symmetry (a single Dijkstra tree to half the loop length). Same contract as cover_search.

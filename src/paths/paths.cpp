@@ -187,11 +187,17 @@ Path shortest_path_in_class(const Surface& s, const HomologyBasis& basis, Index 
   const PeriodCochains cochains = period_cochains(s, basis);
   const Eigen::VectorXi target = cochains.periods_of_class(h);
   const detail::SurfaceGraph graph(s);
-  const std::vector<char> excluded(s.num_vertices(), 0);
-  auto found = detail::cover_search(s, graph, cochains, from, to, target, detail::surface_distances(s, graph, to),
-                                    detail::support_distances(s, graph, cochains), excluded, std::numeric_limits<double>::infinity(), options.max_states,
-                                    fmt::format("{} ({} -> {}, class {})", what, from, to, format_vector(h)),
-                                    options.stats);
+  auto found = detail::cover_search(
+      s, graph, cochains,
+      {.from = from,
+       .to = to,
+       .target_periods = target,
+       .lower_bound_to_goal = detail::surface_distances(s, graph, to),
+       .to_support = detail::support_distances(s, graph, cochains),
+       .excluded = std::vector<char>(s.num_vertices(), 0),
+       .max_states = options.max_states,
+       .what = fmt::format("{} ({} -> {}, class {})", what, from, to, format_vector(h)),
+       .stats = options.stats});
   if (!found)
     throw NumericalError(fmt::format("{}: no path {} -> {} found in class {}", what, from, to, format_vector(h)));
   if (path_periods(s, cochains, found->path) != target)
