@@ -53,14 +53,18 @@ class CMakeBuild(build_ext):
         shutil.copyfile(built[0], target)
 
 
+# setuptools' own intermediates (and egg-info): beside the reused CMake build, else out of a CMake build folder
+# named build/ (the README's) and out of the source tree.
+BUILD_BASE = (os.path.join(os.environ["HOMAP_CMAKE_BUILD_DIR"], "python-setuptools")
+              if os.environ.get("HOMAP_CMAKE_BUILD_DIR") else str(ROOT / "build-python"))
+os.makedirs(BUILD_BASE, exist_ok=True)
+
 setup(
     version=project_version(),
     packages=["homap"],
     package_dir={"": "python"},
     ext_modules=[CMakeExtension("homap._homap", target="_homap")],
     cmdclass={"build_ext": CMakeBuild},
-    # setuptools' own intermediates: beside the reused CMake build, else out of a CMake build folder named build/.
-    options={"build": {"build_base": os.path.join(os.environ["HOMAP_CMAKE_BUILD_DIR"], "python-setuptools")
-                       if os.environ.get("HOMAP_CMAKE_BUILD_DIR") else "build-python"}},
+    options={"build": {"build_base": BUILD_BASE}, "egg_info": {"egg_base": BUILD_BASE}},
     zip_safe=False,
 )
