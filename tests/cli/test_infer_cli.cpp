@@ -95,9 +95,9 @@ TEST_F(InferCli, BadUsageAndInputExitWithTwoAndWriteNothing) {
 
 TEST_F(InferCli, GenusZeroIsTheEmptyMapAndExitsZero) {
   const std::string sphere = in("sphere.obj");
-  ASSERT_EQ(homap_cli("generate --genus 0 --resolution 800 -o " + sphere, dir_).exit_code, 0);
+  ASSERT_EQ(run_cli("generate --genus 0 --resolution 800 -o " + sphere, dir_).exit_code, 0);
   const std::string out = in("sphere_result.json");
-  const CommandResult r = homap_cli("infer " + sphere + " " + sphere + " --project -o " + out, dir_);
+  const CommandResult r = run_cli("infer " + sphere + " " + sphere + " --project -o " + out, dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream f(out);
   const nlohmann::json j = nlohmann::json::parse(f);
