@@ -8,9 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(HOMAP_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(HOMAP_BUILD_BENCH "Build the benchmarks" ON)
-option(HOMAP_BUILD_PYTHON "Build the pybind11 extension" ON)
+option(HOMAP_BUILD_TESTS "Build the GoogleTest suites (when GoogleTest is found)" ON)
+option(HOMAP_BUILD_BENCH "Build the benchmarks (when Google Benchmark is found)" ON)
+option(HOMAP_BUILD_PYTHON "Build the pybind11 extension (when pybind11 is found)" ON)
 option(HOMAP_WERROR "Treat warnings as errors" OFF)
 
 add_compile_options(-Wall -Wextra)
@@ -20,9 +20,8 @@ endif()
 
 include(GNUInstallDirs)
 
-# Third-party packages, all from Debian (scripts/install-deps.sh).
+# Third-party packages, all from Debian (scripts/install-deps.sh; their weight: docs/dependencies.md).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenMesh REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -56,9 +55,9 @@ function(homap_stage NAME)
 endfunction()
 
 homap_stage(surface)                                                        # immutable halfedge surface
-homap_stage(io        DEPS homap_surface PRIVATE_DEPS OpenMeshCore)         # OBJ/OFF/PLY, loop files
-homap_stage(generate  DEPS homap_surface PRIVATE_DEPS OpenMeshCore OpenMeshTools) # procedural surfaces
-homap_stage(operators DEPS homap_surface homap::cholmod)                    # cotan Laplacian, mass, Cholesky
+homap_stage(io        DEPS homap_surface)                                    # OBJ/OFF/PLY, loop files
+homap_stage(generate  DEPS homap_surface)                                    # procedural surfaces, subdivision
+homap_stage(operators DEPS homap_surface homap::cholmod)                     # cotan Laplacian, mass, Cholesky
 homap_stage(homology  DEPS homap_surface)                                   # tree-cotree basis, intersection form
 homap_stage(harmonic  DEPS homap_homology homap_operators)                  # harmonic cohomology basis, potentials
 homap_stage(paths     DEPS homap_homology PRIVATE_DEPS fmt::fmt)            # homology-constrained shortest loops, transfer
@@ -82,13 +81,31 @@ target_link_libraries(homap_cli PRIVATE homap CLI11::CLI11 nlohmann_json::nlohma
 
 include(cmake/install.cmake)  # cmake --install: headers, libraries, the executable, homapConfig.cmake
 
+# Test-only and optional packages are looked up here: what is missing is skipped with a message, so that a
+# user's set-up (scripts/install-deps.sh without --dev) builds the CLI. scripts/test.sh installs them all.
 if(HOMAP_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
+  find_package(GTest QUIET)
+  if(GTest_FOUND)
+    enable_testing()
+    add_subdirectory(tests)
+  else()
+    message(STATUS "GoogleTest not found: tests skipped (scripts/test.sh installs libgtest-dev)")
+  endif()
 endif()
 if(HOMAP_BUILD_BENCH)
-  add_subdirectory(bench)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks skipped (scripts/test.sh installs libbenchmark-dev)")
+  endif()
 endif()
 if(HOMAP_BUILD_PYTHON)
-  add_subdirectory(python)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Interpreter with Debian's numpy")
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pybind11 not found: Python package skipped (scripts/install-deps.sh --python)")
+  endif()
 endif()

@@ -1,4 +1,3 @@
-find_package(benchmark REQUIRED)
 get_filename_component(HOMAP_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 # bench/<name>.cpp -> executable bench_<name>
 file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -15,8 +15,6 @@ install(EXPORT homapTargets NAMESPACE homap:: DESTINATION ${HOMAP_INSTALL_CMAKED
 # config must find their packages too. Derived from the targets' link lists, so a dependency added or
 # removed anywhere updates the config; a target without a known package stops the configure.
 set(_homap_public_packages Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads homap::cholmod)
-set(_homap_package_of_OpenMeshCore "OpenMesh")
-set(_homap_package_of_OpenMeshTools "OpenMesh")
 set(_homap_package_of_embree "embree 3")
 set(_homap_package_of_fmt::fmt "fmt")
 set(_homap_link_only_packages)

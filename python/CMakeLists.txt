@@ -2,8 +2,6 @@ file(GLOB _py_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT _py_src)
   return()
 endif()
-set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Interpreter with Debian's numpy")
-find_package(pybind11 CONFIG REQUIRED)
 # NO_EXTRAS: no LTO (it only slows the link and warns about serial LTRANS jobs).
 pybind11_add_module(_homap NO_EXTRAS ${_py_src})
 target_link_libraries(_homap PRIVATE homap)

@@ -1,14 +1,32 @@
 #!/usr/bin/env bash
-# Installs homap's build and test dependencies from Debian 12 packages (idempotent).
-# Usage: scripts/install-deps.sh [--with-browser]
+# Installs homap's Debian 12 packages (idempotent). What each costs a new user: docs/dependencies.md.
+# Usage: scripts/install-deps.sh [--python] [--dev]     (default: only what the `homap` CLI needs)
+#        scripts/install-deps.sh --print GROUP           (lists the packages of core, python or dev)
 set -euo pipefail
-PKGS=(build-essential cmake ninja-build pkg-config
-      libeigen3-dev libsuitesparse-dev libopenblas-dev libopenmesh-dev libembree-dev libspectra-dev libnanoflann-dev
-      libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
-      pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest)
-# Node.js + npm only for the HTML report's build and browser test; keep an existing install.
-command -v npm >/dev/null 2>&1 || PKGS+=(nodejs npm)
-if [[ "${1:-}" == "--with-browser" ]]; then PKGS+=(chromium); fi
+# The CLI and library: compiler, build tools, Eigen, CHOLMOD, OpenBLAS (only its runtime: CHOLMOD's BLAS through
+# Debian's libblas.so.3 alternative; homap links no BLAS itself), Embree (ray casting for projections; brings
+# TBB), Spectra, nanoflann, CLI11, nlohmann-json, fmt.
+CORE=(build-essential cmake ninja-build pkg-config
+      libeigen3-dev libsuitesparse-dev libopenblas0-pthread libembree-dev libspectra-dev libnanoflann-dev
+      libcli11-dev nlohmann-json3-dev libfmt-dev)
+# The Python package (pybind11 extension; numpy arrays in and out).
+PYTHON=(pybind11-dev python3-dev python3-numpy)
+# Tests and benchmarks only: GoogleTest, Benchmark, pytest, scipy (the Python tests' reference computations),
+# Chromium (the report's browser test). Node.js and npm (report viewer rebuild, browser test) are added below.
+DEV=(libgtest-dev libgmock-dev libbenchmark-dev python3-pytest python3-scipy chromium)
+
+PKGS=("${CORE[@]}")
+for arg in "$@"; do
+  case "$arg" in
+    --python) PKGS+=("${PYTHON[@]}") ;;
+    --dev) PKGS+=("${PYTHON[@]}" "${DEV[@]}")
+           command -v npm >/dev/null 2>&1 || PKGS+=(nodejs npm) ;;  # keep an existing (e.g. NodeSource) Node.js
+    --print) ;;
+    core|python|dev) declare -n group="${arg^^}"; printf '%s\n' "${group[@]}"; exit 0 ;;
+    *) echo "usage: $0 [--python] [--dev] | --print core|python|dev" >&2; exit 2 ;;
+  esac
+done
+
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,4 +1,3 @@
-find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # tests/<stage>/*.cpp -> executable test_<stage>; tests that need ../shared/data skip when it is absent.
@@ -35,6 +34,11 @@ homap_test(cli       nlohmann_json::nlohmann_json homap_io)
 
 # Adversarial corpus (tests/adversarial): hostile inputs to the CLI, one pytest file per class, one ctest each.
 file(GLOB _adversarial CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/adversarial/test_*.py)
+execute_process(COMMAND /usr/bin/python3 -c "import pytest" RESULT_VARIABLE _no_pytest OUTPUT_QUIET ERROR_QUIET)
+if(_no_pytest)
+  message(STATUS "pytest not found: adversarial CLI tests skipped (scripts/test.sh installs python3-pytest)")
+  set(_adversarial)
+endif()
 foreach(_case ${_adversarial})
   get_filename_component(_name ${_case} NAME_WE)
   string(REPLACE "test_" "adversarial_" _name ${_name})

@@ -1,34 +1,28 @@
-# The report's viewer: three.js and homap's viewer script bundled by esbuild at build time and compiled into
-# homap_report as a string. npm packages are installed from the committed lockfile into the build folder
-# (never into the source tree, so several build folders can build at once).
-find_program(HOMAP_NODE node)
-find_program(HOMAP_NPM npm)
-if(NOT HOMAP_NODE OR NOT HOMAP_NPM)
-  message(FATAL_ERROR "homap's HTML report inlines a three.js viewer bundled at build time, which needs Node.js "
-                      "and npm (Debian: apt-get install nodejs npm). Neither is needed to view a report.")
-endif()
+# The report's viewer: three.js and homap's viewer script, bundled by esbuild (build.mjs, from the committed
+# lockfile) into the committed dist/viewer.js and compiled into homap_report as a string. The bundle is a
+# reviewed, committed artifact so that building homap needs neither Node.js nor the npm registry; the test
+# report_viewer_bundle (tests/report/browser.cmake) rebuilds it and fails when it is stale, and
+# `cmake --build build --target viewer_bundle` rewrites it.
 set(HOMAP_VIEWER_SOURCE ${CMAKE_CURRENT_LIST_DIR})
 set(HOMAP_VIEWER_BUILD ${CMAKE_BINARY_DIR}/report-viewer)
-set(HOMAP_VIEWER_NODE_MODULES ${HOMAP_VIEWER_BUILD}/node_modules CACHE INTERNAL "")
-file(GLOB HOMAP_VIEWER_SOURCES CONFIGURE_DEPENDS ${HOMAP_VIEWER_SOURCE}/src/*)
-
-# npm ci of the committed lockfile, re-run when it changes.
 add_custom_command(
-  OUTPUT ${HOMAP_VIEWER_BUILD}/npm-ci.stamp
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${HOMAP_VIEWER_SOURCE}/package.json
-          ${HOMAP_VIEWER_SOURCE}/package-lock.json ${HOMAP_VIEWER_BUILD}/
-  COMMAND ${HOMAP_NPM} ci --no-audit --no-fund --loglevel=error --prefix ${HOMAP_VIEWER_BUILD}
-  COMMAND ${CMAKE_COMMAND} -E touch ${HOMAP_VIEWER_BUILD}/npm-ci.stamp
-  DEPENDS ${HOMAP_VIEWER_SOURCE}/package.json ${HOMAP_VIEWER_SOURCE}/package-lock.json
-  WORKING_DIRECTORY ${HOMAP_VIEWER_BUILD}
-  COMMENT "report viewer: npm ci (three.js, esbuild, playwright-core) from report/viewer/package-lock.json"
-  VERBATIM)
-add_custom_command(
-  OUTPUT ${HOMAP_VIEWER_BUILD}/viewer_bundle.cpp ${HOMAP_VIEWER_BUILD}/viewer.js
-  COMMAND ${HOMAP_NODE} ${HOMAP_VIEWER_SOURCE}/build.mjs ${HOMAP_VIEWER_NODE_MODULES}
-          ${HOMAP_VIEWER_BUILD}/viewer_bundle.cpp
-          ${HOMAP_VIEWER_BUILD}/viewer.js
-  DEPENDS ${HOMAP_VIEWER_BUILD}/npm-ci.stamp ${HOMAP_VIEWER_SOURCE}/build.mjs ${HOMAP_VIEWER_SOURCES}
-  COMMENT "report viewer: bundling three.js + viewer into viewer_bundle.cpp"
+  OUTPUT ${HOMAP_VIEWER_BUILD}/viewer_bundle.cpp
+  COMMAND ${CMAKE_COMMAND} -DIN=${HOMAP_VIEWER_SOURCE}/dist/viewer.js -DOUT=${HOMAP_VIEWER_BUILD}/viewer_bundle.cpp
+          -P ${HOMAP_VIEWER_SOURCE}/embed.cmake
+  DEPENDS ${HOMAP_VIEWER_SOURCE}/dist/viewer.js ${HOMAP_VIEWER_SOURCE}/embed.cmake
+  COMMENT "report viewer: embedding report/viewer/dist/viewer.js"
   VERBATIM)
 target_sources(homap_report PRIVATE ${HOMAP_VIEWER_BUILD}/viewer_bundle.cpp)
+
+find_program(HOMAP_NODE node)
+find_program(HOMAP_NPM npm)
+if(HOMAP_NODE AND HOMAP_NPM)
+  add_custom_target(viewer_bundle
+    COMMAND ${CMAKE_COMMAND} -DNODE=${HOMAP_NODE} -DNPM=${HOMAP_NPM} -DSOURCE=${HOMAP_VIEWER_SOURCE}
+            -DBUILD=${HOMAP_VIEWER_BUILD} -DUPDATE=ON -P ${HOMAP_VIEWER_SOURCE}/bundle.cmake
+    COMMENT "report viewer: rebuilding report/viewer/dist/viewer.js (npm ci + esbuild)"
+    VERBATIM)
+else()
+  message(STATUS "Node.js/npm not found: the committed report viewer bundle is used as is; its rebuild "
+                 "(target viewer_bundle) and the browser tests are off")
+endif()

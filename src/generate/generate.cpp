@@ -1,27 +1,18 @@
 // Procedural closed surfaces: a coarse genus-g quad control mesh (a thickened grid of cells with g cells
-// left out), refined by OpenMesh's Catmull-Clark subdivider and, to tune the vertex count by factors of 3,
-// by its sqrt(3) subdivider. OpenMesh stays behind this file.
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
-#include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
+// left out), refined by Catmull-Clark subdivision and, to tune the vertex count by factors of 3, by sqrt(3)
+// subdivision (generate/subdivide.h).
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "generate/subdivide.h"
 #include "homap/error.h"
 #include "homap/generate.h"
 
 namespace homap {
 namespace {
-
-struct PolyTraits : OpenMesh::DefaultTraits {
-  using Point = OpenMesh::Vec3d;
-};
-using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<PolyTraits>;
-using TriMesh = OpenMesh::TriMesh_ArrayKernelT<PolyTraits>;
 
 /// A slab over a rectangular grid of cells: cell (i, j) spans [xs[i], xs[i+1]] x [ys[j], ys[j+1]]; the
 /// solid cells are thickened to [-thickness/2, thickness/2]. Each bounded empty region adds one handle.
@@ -42,10 +33,7 @@ std::vector<double> cumulative(const std::vector<double>& widths) {
 }
 
 /// Control quads of the thickened layout, outward oriented (top counter-clockwise seen from +z).
-struct Control {
-  std::vector<std::array<double, 3>> points;
-  std::vector<std::array<int, 4>> quads;
-};
+using Control = subdivision::QuadMesh;
 
 Control thicken(const Layout& L) {
   Control c;
@@ -137,15 +125,16 @@ Counts triangulate(Counts c) { return {c.v, c.e + c.f, 2 * c.f}; }
 Counts sqrt3(Counts c) { return {c.v + c.f, c.e + 3 * c.f, 3 * c.f}; }
 
 /// Splits each quad along its shorter diagonal (the better-shaped pair of triangles).
-void triangulate_quads(const PolyMesh& mesh, std::vector<std::array<int, 3>>& triangles) {
-  triangles.reserve(2 * mesh.n_faces());
-  for (const auto f : mesh.faces()) {
-    std::array<int, 4> q;
-    int k = 0;
-    for (const auto v : mesh.fv_range(f)) q[k++] = v.idx();
-    const double d02 = (mesh.point(PolyMesh::VertexHandle(q[0])) - mesh.point(PolyMesh::VertexHandle(q[2]))).sqrnorm();
-    const double d13 = (mesh.point(PolyMesh::VertexHandle(q[1])) - mesh.point(PolyMesh::VertexHandle(q[3]))).sqrnorm();
-    if (d02 <= d13) {
+std::vector<std::array<int, 3>> triangulate_quads(const subdivision::QuadMesh& mesh) {
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(2 * mesh.quads.size());
+  auto squared_distance = [&](int a, int b) {
+    const double x = mesh.points[a][0] - mesh.points[b][0], y = mesh.points[a][1] - mesh.points[b][1],
+                 z = mesh.points[a][2] - mesh.points[b][2];
+    return x * x + y * y + z * z;
+  };
+  for (const auto& q : mesh.quads) {
+    if (squared_distance(q[0], q[2]) <= squared_distance(q[1], q[3])) {
       triangles.push_back({q[0], q[1], q[2]});
       triangles.push_back({q[0], q[2], q[3]});
     } else {
@@ -153,6 +142,7 @@ void triangulate_quads(const PolyMesh& mesh, std::vector<std::array<int, 3>>& tr
       triangles.push_back({q[1], q[2], q[3]});
     }
   }
+  return triangles;
 }
 
 }  // namespace
@@ -167,16 +157,11 @@ Surface generate_surface(const GenerateOptions& options) {
   Control control = thicken(ring ? ring_chain(options.genus) : perforated_plate(options.genus));
   if (ring) bend(control, std::min(0.35 * options.genus, 2.4));
 
-  PolyMesh poly;
-  std::vector<PolyMesh::VertexHandle> handles;
-  for (const auto& p : control.points) handles.push_back(poly.add_vertex(PolyMesh::Point(p[0], p[1], p[2])));
-  for (const auto& q : control.quads)
-    if (!poly.add_face({handles[q[0]], handles[q[1]], handles[q[2]], handles[q[3]]}).is_valid())
-      throw NumericalError("generate: internal: invalid control mesh");
-
   // Pick (Catmull-Clark steps, sqrt3 steps <= 4) whose predicted vertex count is closest to the target; at
-  // least one step, so that the blocky control mesh is always smoothed.
-  const Counts control_counts{double(poly.n_vertices()), double(poly.n_edges()), double(poly.n_faces())};
+  // least one step, so that the blocky control mesh is always smoothed. Counts of the closed control mesh:
+  // each quad has 4 edges, each edge 2 quads.
+  const Counts control_counts{double(control.points.size()), 2.0 * double(control.quads.size()),
+                              double(control.quads.size())};
   int best_cc = 1, best_s3 = 0;
   double best_error = 1e300;
   Counts c = control_counts;
@@ -191,45 +176,17 @@ Surface generate_surface(const GenerateOptions& options) {
     if (c.v > 4.0 * options.target_vertices) break;
   }
 
-  OpenMesh::Subdivider::Uniform::CatmullClarkT<PolyMesh> catmull_clark_subdivider;
-  if (best_cc > 0) {
-    catmull_clark_subdivider.attach(poly);
-    catmull_clark_subdivider(size_t(best_cc));
-    catmull_clark_subdivider.detach();
-  }
-
-  std::vector<std::array<int, 3>> triangles;
-  triangulate_quads(poly, triangles);
-  MatrixX3d V;
-  MatrixX3i F;
-  if (best_s3 == 0) {
-    V.resize(Index(poly.n_vertices()), 3);
-    for (const auto v : poly.vertices())
-      for (int k = 0; k < 3; ++k) V(v.idx(), k) = poly.point(v)[k];
-    F.resize(Index(triangles.size()), 3);
-    for (size_t f = 0; f < triangles.size(); ++f) F.row(Index(f)) << triangles[f][0], triangles[f][1], triangles[f][2];
-  } else {
-    TriMesh tri;
-    tri.reserve(poly.n_vertices(), poly.n_edges() + poly.n_faces(), triangles.size());
-    for (const auto v : poly.vertices()) tri.add_vertex(poly.point(v));
-    poly.clear();
-    for (const auto& t : triangles)
-      tri.add_face(TriMesh::VertexHandle(t[0]), TriMesh::VertexHandle(t[1]), TriMesh::VertexHandle(t[2]));
-    triangles.clear();
-    triangles.shrink_to_fit();
-    OpenMesh::Subdivider::Uniform::Sqrt3T<TriMesh> sqrt3_subdivider;
-    sqrt3_subdivider.attach(tri);
-    sqrt3_subdivider(size_t(best_s3));
-    sqrt3_subdivider.detach();
-    V.resize(Index(tri.n_vertices()), 3);
-    for (const auto v : tri.vertices())
-      for (int k = 0; k < 3; ++k) V(v.idx(), k) = tri.point(v)[k];
-    F.resize(Index(tri.n_faces()), 3);
-    for (const auto f : tri.faces()) {
-      int k = 0;
-      for (const auto v : tri.fv_range(f)) F(f.idx(), k++) = v.idx();
-    }
-  }
+  subdivision::QuadMesh quads = subdivision::catmull_clark(control, best_cc);
+  std::vector<std::array<int, 3>> triangles = triangulate_quads(quads);
+  quads.quads = {};
+  subdivision::TriangleMesh mesh{std::move(quads.points), std::move(triangles)};
+  if (best_s3 > 0) mesh = subdivision::sqrt3(mesh, best_s3);
+  MatrixX3d V(Index(mesh.points.size()), 3);
+  for (size_t v = 0; v < mesh.points.size(); ++v)
+    V.row(Index(v)) << mesh.points[v][0], mesh.points[v][1], mesh.points[v][2];
+  MatrixX3i F(Index(mesh.triangles.size()), 3);
+  for (size_t f = 0; f < mesh.triangles.size(); ++f)
+    F.row(Index(f)) << mesh.triangles[f][0], mesh.triangles[f][1], mesh.triangles[f][2];
   const std::string name = std::string(ring ? "ring-chain" : "plate") + "-genus" + std::to_string(options.genus);
   Surface s(std::move(V), std::move(F), name);
   if (s.genus() != options.genus)

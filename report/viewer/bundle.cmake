@@ -1,0 +1,30 @@
+# cmake -DNODE= -DNPM= -DSOURCE=report/viewer -DBUILD=<build>/report-viewer [-DUPDATE=ON] -P bundle.cmake
+# Rebuilds the viewer bundle from the lockfile (npm ci into BUILD when needed, then build.mjs) and compares it
+# with the committed SOURCE/dist/viewer.js: fails when they differ, or with UPDATE=ON rewrites the committed one.
+file(MAKE_DIRECTORY "${BUILD}")
+foreach(f package.json package-lock.json)
+  file(COPY_FILE "${SOURCE}/${f}" "${BUILD}/${f}" ONLY_IF_DIFFERENT)
+endforeach()
+if(NOT EXISTS "${BUILD}/node_modules/esbuild" OR "${SOURCE}/package-lock.json" IS_NEWER_THAN "${BUILD}/node_modules")
+  execute_process(COMMAND "${NPM}" ci --no-audit --no-fund --loglevel=error WORKING_DIRECTORY "${BUILD}"
+                  RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "bundle.cmake: npm ci failed")
+  endif()
+endif()
+execute_process(COMMAND "${NODE}" "${SOURCE}/build.mjs" "${BUILD}/node_modules" "${BUILD}/viewer.js" RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "bundle.cmake: build.mjs failed")
+endif()
+if(UPDATE)
+  file(COPY_FILE "${BUILD}/viewer.js" "${SOURCE}/dist/viewer.js" ONLY_IF_DIFFERENT)
+  message(STATUS "report/viewer/dist/viewer.js is up to date")
+  return()
+endif()
+file(READ "${BUILD}/viewer.js" built)
+file(READ "${SOURCE}/dist/viewer.js" committed)
+if(NOT built STREQUAL committed)
+  message(FATAL_ERROR "report/viewer/dist/viewer.js is stale (the viewer sources or the lockfile changed): "
+                      "run `cmake --build build --target viewer_bundle` and commit the result")
+endif()
+message(STATUS "report/viewer/dist/viewer.js matches its sources")
