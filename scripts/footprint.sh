@@ -79,7 +79,7 @@ for p in extra:
 c = closure(core)
 cp = closure(core + python)
 print()
-print(f"- `scripts/example.sh` (core): {cell(c)} packages / MB")
+print(f"- `scripts/example.sh` (core): {cell(c)}")
 print(f"- core + python (`install-deps.sh --python`): {cell(cp)}")
 print(f"- `scripts/test.sh` on top of example.sh (python + dev): {cell(full - c)}; all together {cell(full)}")
 print(f"- download for example.sh: {sum(sizes[x][1] for x in c) / 1e6:.0f} MB; for everything: "
