@@ -13,7 +13,8 @@ CORE=(build-essential cmake ninja-build pkg-config
 PYTHON=(pybind11-dev python3-dev python3-numpy)
 # Tests and benchmarks only: GoogleTest, Benchmark, pytest, scipy (the Python tests' reference computations),
 # Chromium (the report's browser test). Node.js and npm (report viewer rebuild, browser test) are added below.
-DEV=(libgtest-dev libgmock-dev libbenchmark-dev python3-pytest python3-scipy chromium)
+DEV=(libgtest-dev libgmock-dev libbenchmark-dev python3-pytest python3-scipy chromium
+     python3-venv python3-setuptools python3-wheel python3-pip)  # the last four: the pip-install test
 
 PKGS=("${CORE[@]}")
 for arg in "$@"; do
