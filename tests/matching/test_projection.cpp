@@ -146,7 +146,8 @@ TEST(MatchingProjection, LargeGenusSolveReachesThePlantedObjective) { expect_pla
 // The benchmark's g = 16, σ = 0.3, fourth instance: the first dive on C needs 2,600 units of effort (0.9 s) and
 // ended in a 1 s solve at 81x the planted objective; cut at 16 per column, the dive on the projected target
 // finds the planted matrix in ~0.2 s.
-TEST(MatchingProjection, CutDiveHandsOverToTheProjectedTarget) { expect_planted_or_better(16, 0.3, 3, 3); }
+// 10 s, not 3: the limit is wall time, and under a loaded machine (parallel builds) 3 s ran out before the hand-over.
+TEST(MatchingProjection, CutDiveHandsOverToTheProjectedTarget) { expect_planted_or_better(16, 0.3, 3, 10); }
 
 // Progress reports during the projected search speak of C (objectives of matrices on C, the solve's clock,
 // the certified bound), so they line up with the rest of the solve.
