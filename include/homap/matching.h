@@ -74,8 +74,6 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
 /// nonzero vector counts too). A unimodular matrix has no zero column, so for these the data proposes nothing.
 std::vector<int> uninformative_columns(const Eigen::MatrixXd& gram, const Eigen::MatrixXd& target);
 
-/// M = M̄^{-T} of a unimodular integer matrix, exactly (verified: Mᵀ M̄ = I); NumericalError otherwise.
-MatrixXi homology_map_of(const MatrixXi& cohomology_map);
 /// The columns j where x and y differ.
 std::vector<int> differing_columns(const MatrixXi& x, const MatrixXi& y);
 

@@ -169,10 +169,13 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
   if (!is_symplectic(result.cohomology_map, problem.omega_a, problem.omega_b))
     throw NumericalError("matching: internal error, result is not symplectic");
   // M̄^{-T} = Ω_B⁻¹ M̄ Ω_A; check (M̄^{-T})ᵀ M̄ = I exactly.
-  const MatrixXl H = multiply(multiply(K, out.best), widen(problem.omega_a));
-  if (multiply(H.transpose(), out.best) != MatrixXl::Identity(n, n))
-    throw NumericalError("matching: internal error, result is not unimodular");
-  result.homology_map = to_int(H);
+  const auto homology_map_of = [&](const MatrixXl& cohomology, const char* what) {
+    const MatrixXl H = multiply(multiply(K, cohomology), widen(problem.omega_a));
+    if (multiply(H.transpose(), cohomology) != MatrixXl::Identity(n, n))
+      throw NumericalError(std::string("matching: internal error, ") + what + " is not unimodular");
+    return to_int(H);
+  };
+  result.homology_map = homology_map_of(out.best, "result");
   result.objective = matching_objective(problem, result.cohomology_map);
   result.lower_bound = std::min(out.lower_bound, result.objective);
   result.status = out.optimal ? MatchingStatus::Optimal : MatchingStatus::TimeLimit;
@@ -182,7 +185,7 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
     if (!is_symplectic(second, problem.omega_a, problem.omega_b) || second == result.cohomology_map)
       throw NumericalError("matching: internal error, invalid runner-up");
     result.runner_up_objective = matching_objective(problem, second);
-    result.runner_up_homology_map = homology_map_of(second);
+    result.runner_up_homology_map = homology_map_of(*out.second, "runner-up");
     result.runner_up_differing_columns = differing_columns(second, result.cohomology_map);
     result.runner_up = std::move(second);
   } else {
