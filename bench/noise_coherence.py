@@ -1,0 +1,129 @@
+"""How much information noisy samples still carry about each column of the answer, on every dense reference pair
+(docs/robustness.md, "The limit"): an upper bound on what any transport can recover, to compare with
+bench_robustness's breaking points.
+
+For A's cohomology class j (periodic potential z_j on A) and a class m on B (potential z_m = Π_k z_{B,k}^{m_k}), each
+sample (x, y) gives s = z_j(x) · conj(z_m(y)); the coherence K(m) = |mean s| is near its noise-free value for the
+true image class m̄_j and near 0 for a class that winds differently. A column is *resolved* by the samples while
+K(m̄_j) exceeds every neighbouring class's K(m̄_j ± e_k) and the no-information class 0 by more than 3/√N (N
+samples: the spread of |mean s| of unrelated phases). Beyond the noise at which a column stops being resolved, the
+samples cannot tell its class from a neighbour's, whatever the transport does; the answer there is the
+constraint's completion, right only when the truth is the simplest compatible class.
+
+Usage: PYTHONPATH=build/python /usr/bin/python3 bench/noise_coherence.py [--seeds 3] [--pairs SUBSTR,...]
+       [--data ../shared/data/reference]
+"""
+import argparse
+import pathlib
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.csgraph as csgraph
+from scipy.spatial import cKDTree
+
+import homap
+
+PAIRS = [
+    ("double torus id", "double_torus_round_iso.obj", "double_torus_blocky.obj", "double_torus_round_iso_on_blocky_id.vtpm"),
+    ("double torus handle twist", "double_torus_round_iso.obj", "double_torus_blocky.obj",
+     "double_torus_round_iso_on_blocky_handle_twist.vtpm"),
+    ("double torus half twist", "double_torus_round_iso.obj", "double_torus_blocky.obj",
+     "double_torus_round_iso_on_blocky_half_twist.vtpm"),
+    ("double torus full twist", "double_torus_round_iso.obj", "double_torus_blocky.obj",
+     "double_torus_round_iso_on_blocky_full_twist.vtpm"),
+    ("bob -> donut", "bob_tri.obj", "donut.obj", "bob_tri_on_donut.vtpm"),
+    ("pretzel -> three hole", "pretzel.obj", "three_hole_smooth.obj", "pretzel_on_three_hole_smooth.vtpm"),
+    ("komainu projection", "komainu_a_25k.obj", "komainu_b_31k.obj", None),
+]
+LEVELS = [0.0, 0.04, 0.08, 0.12, 0.16, 0.20, 0.24, 0.32, 0.40, 0.48]
+
+
+def potentials(V, F, loops):
+    """exp(2πiφ) per vertex of the harmonic forms dual to `loops`, φ integrated along a spanning tree."""
+    forms, E = homap.harmonic_basis(V, F, loops)
+    n = len(V)
+    g = sp.coo_matrix((np.arange(1, len(E) + 1), (E[:, 0], E[:, 1])), shape=(n, n)).tocsr()
+    order, parent = csgraph.breadth_first_order(g + g.T, 0, directed=False, return_predecessors=True)
+    phi = np.zeros((n, forms.shape[1]))
+    for v in order[1:]:
+        p = parent[v]
+        phi[v] = phi[p] + (forms[g[p, v] - 1] if p < v else -forms[g[v, p] - 1])
+    return np.exp(2j * np.pi * phi)
+
+
+def at(F, Z, face, bary):
+    return np.einsum("ij,ijk->ik", bary, Z[F[face]])
+
+
+def nearest_vertex_map(VA, VB, FB):
+    """Komainu has no dense map: closest vertex of B (as barycentric samples), like the projection's first guess."""
+    _, nearest = cKDTree(VB).query(VA)
+    corner = np.full(len(VB), -1)
+    for c in range(3):
+        corner[FB[:, c]] = np.arange(len(FB)) * 3 + c
+    face, c = corner[nearest] // 3, corner[nearest] % 3
+    bary = np.zeros((len(VA), 3))
+    bary[np.arange(len(VA)), c] = 1.0
+    return face, bary
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--pairs", default="")
+    ap.add_argument("--data", default=str(pathlib.Path(__file__).resolve().parents[2] / "shared/data/reference"))
+    args = ap.parse_args()
+    d = pathlib.Path(args.data)
+    if not d.exists():
+        print(f"skipped: no reference data at {d}")
+        return
+    wanted = [s for s in args.pairs.split(",") if s]
+    print("pair, noise: per column j, K(true) − max K(neighbour or 0), in units of 3/√N (< 1: not resolved);"
+          " then the resolved column count")
+    for name, fa_name, fb_name, vtpm in PAIRS:
+        if wanted and not any(w in name for w in wanted):
+            continue
+        VA, FA = homap.read_mesh(d / fa_name)
+        VB, FB = homap.read_mesh(d / fb_name)
+        if vtpm is None:
+            face, bary = nearest_vertex_map(VA, VB, FB)
+            source = dict(samples=(np.arange(len(VA)) * 0 + 0, None, face, bary))
+            # samples = (face_a, bary_a, face_b, bary_b): vertex i of A as a corner of one of its faces
+            corner = np.full(len(VA), -1)
+            for c in range(3):
+                corner[FA[:, c]] = np.arange(len(FA)) * 3 + c
+            ba = np.zeros((len(VA), 3))
+            ba[np.arange(len(VA)), corner % 3] = 1.0
+            source = dict(samples=(corner // 3, ba, face, bary))
+            result = homap.infer(VA, FA, VB, FB, project=True)
+        else:
+            source = dict(vtpm=d / vtpm)
+            result = homap.infer(VA, FA, VB, FB, **source)
+        truth = result.cohomology_map
+        za, zb = potentials(VA, FA, result.basis_a), potentials(VB, FB, result.basis_b)
+        n = truth.shape[0]
+        for noise in LEVELS:
+            margins = np.zeros((args.seeds, n))
+            for seed in range(args.seeds):
+                fa, ba, fb, bb = homap.degrade(VA, FA, VB, FB, noise=noise, seed=seed, **source)
+                sa, sb = at(FA, za, fa, ba), at(FB, zb, fb, bb)
+                sa, sb = sa / np.abs(sa), sb / np.abs(sb)
+                floor = 3 / np.sqrt(len(fa))
+                for j in range(n):
+                    def coherence(m):
+                        return abs(np.mean(sa[:, j] * np.conj(np.prod(sb ** m[None, :], axis=1))))
+                    true = coherence(truth[:, j])
+                    rivals = [coherence(np.zeros(n, dtype=int))]
+                    for k in range(n):
+                        for s in (1, -1):
+                            m = truth[:, j].copy()
+                            m[k] += s
+                            rivals.append(coherence(m))
+                    margins[seed, j] = (true - max(rivals)) / floor
+            worst = margins.min(axis=0)
+            print(f"{name:26s} {noise:4.2f}  " + " ".join(f"{x:6.1f}" for x in worst) +
+                  f"   resolved {int((worst >= 1).sum())}/{n}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
