@@ -6,12 +6,14 @@
 //
 // Usage: bench_robustness [--quick] [--seeds N] [--pairs SUBSTR[,SUBSTR...]] [--kinds noise,outliers,sparsity]
 //                         [--samples N] [--workers N] [--csv FILE] [--data DIR] [--smoothness auto|W]
-//                         [--no-consensus] [--no-resample]
+//                         [--no-consensus] [--modulus-weights] [--no-resample]
 // --quick: 3 seeds and every other level (for development). Default data: ../shared/data/reference.
+// The paper's transport: --smoothness 0.001 --no-consensus.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -92,7 +94,7 @@ struct Args {
   std::vector<Kind> kinds = {Kind::Noise, Kind::Outliers, Kind::Sparsity};
   std::string csv, data = HOMAP_SHARED_DATA "/reference";
   TransportOptions transport;
-  bool resample = true;
+  bool resample = true, modulus_weights = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -135,6 +137,8 @@ Args parse(int argc, char** argv) {
       if (v != "auto") a.transport.smoothness_weight = std::stod(v);
     } else if (k == "--no-resample") {
       a.resample = false;
+    } else if (k == "--modulus-weights") {
+      a.modulus_weights = true;
     } else if (k == "--no-consensus") {
       a.transport.consensus_weights = false;
     } else {
@@ -151,9 +155,32 @@ struct Run {
   int seed;
   bool correct = false, determined = false, failed = false;
   double ratio = 0, seconds = 0, margin = 0, evidence = 0, spread = 0, min_agreement = 1, max_fit = 0, smoothness = 0, inlier_share = 1;
+  double max_angle = 0;  // largest sine of the G-angle between a column of C and of the answer (scale-free fit)
   int uninformative = 0;
+  bool covered = true;  // every class's potential sampled at better than half-turn spacing (every_class_sampled)
   std::string error;
 };
+
+// The paper's sparsity criterion, "every handle gets a sample", made exact: for each of A's cohomology classes j,
+// the phases of its periodic potential z_j at the kept samples leave no gap of half a turn or more on the circle.
+// A handle without a sample shows as a class whose sampled phases bunch up (its potential is nearly constant off
+// the handle); with a gap of half a turn the samples fit a field that does not wind around it just as well.
+bool every_class_sampled(const Surface& a, const Eigen::MatrixXcd& za, const std::vector<SurfacePoint>& on_a) {
+  std::vector<double> phase(on_a.size());
+  for (Index j = 0; j < za.cols(); ++j) {
+    for (size_t i = 0; i < on_a.size(); ++i) {
+      const SurfacePoint& p = on_a[i];
+      const auto f = a.F().row(p.face);
+      const std::complex<double> z = (1 - p.u - p.v) * za(f[0], j) + p.u * za(f[1], j) + p.v * za(f[2], j);
+      phase[i] = std::arg(z) / (2 * M_PI) + 0.5;  // in [0, 1]
+    }
+    std::sort(phase.begin(), phase.end());
+    double gap = phase.empty() ? 1 : 1 - phase.back() + phase.front();
+    for (size_t i = 1; i < phase.size(); ++i) gap = std::max(gap, phase[i] - phase[i - 1]);
+    if (gap >= 0.5) return false;
+  }
+  return true;
+}
 
 
 struct PairData {
@@ -187,6 +214,7 @@ int main(int argc, char** argv) {
   infer_options.matching.threads = 1;
   infer_options.matching.time_limit = 10;
   infer_options.resample = args.resample;
+  infer_options.modulus_weights = args.modulus_weights;
 
   // Surfaces, bases, dense maps and their answers.
   std::map<std::string, std::pair<std::shared_ptr<Surface>, std::shared_ptr<Surface>>> meshes;
@@ -235,6 +263,7 @@ int main(int argc, char** argv) {
       const auto t0 = Clock::now();
       try {
         Correspondences c = degrade_correspondences(*d.a, *d.b, d.dense, o);
+        run.covered = every_class_sampled(*d.a, d.prepared->potentials_a, c.on_a);
         const auto map = make_correspondence_map(*d.a, *d.b, std::move(c), "samples", 0, args.transport);
         const InferResult r = infer_homology_map(*d.a, *d.b, *d.prepared, *map, infer_options);
         run.correct = r.matching.homology_map == d.truth;
@@ -245,6 +274,12 @@ int main(int argc, char** argv) {
         for (const ColumnConfidence& c : r.confidence.columns) {
           run.min_agreement = std::min(run.min_agreement, c.agreement);
           run.max_fit = std::max(run.max_fit, c.fit);
+        }
+        const Eigen::MatrixXd& G = r.problem.gram;
+        for (Index j = 0; j < G.cols(); ++j) {
+          const Eigen::VectorXd c = r.problem.target.col(j), m = r.matching.cohomology_map.col(j).cast<double>();
+          const double cos2 = std::pow(c.dot(G * m), 2) / std::max(1e-300, c.dot(G * c) * m.dot(G * m));
+          run.max_angle = std::max(run.max_angle, std::sqrt(std::max(0.0, 1 - cos2)));
         }
         run.smoothness = r.map_stats.smoothness;
         run.inlier_share = r.map_stats.inlier_share;
@@ -270,13 +305,15 @@ int main(int argc, char** argv) {
   for (size_t i : chosen)
     for (Kind k : args.kinds) {
       const std::vector<double> l = levels(k, args.quick);
-      std::vector<int> ok(l.size()), det(l.size()), n(l.size());
+      std::vector<int> ok(l.size()), det(l.size()), n(l.size()), cov(l.size()), cov_ok(l.size());
       std::vector<double> secs;
       for (const Run& r : runs)
         if (r.pair == i && r.kind == k) {
           ok[r.level] += r.correct;
           det[r.level] += r.determined;
           n[r.level] += 1;
+          cov[r.level] += r.covered;
+          cov_ok[r.level] += r.covered && r.correct;
           secs.push_back(r.seconds);
           if (!r.correct) {
             ++wrong;
@@ -285,12 +322,13 @@ int main(int argc, char** argv) {
           if (r.failed) std::fprintf(stderr, "%s %s %zu seed %d: %s\n", kPairs[i].name.c_str(), kind_name(k), r.level,
                                      r.seed, r.error.c_str());
         }
-      size_t broken = l.size();
-      for (size_t li = 0; li < l.size(); ++li)
-        if (ok[li] < n[li]) {
-          broken = li;
-          break;
-        }
+      // The largest level before the first one with a wrong seed (among covered seeds only: `covered`).
+      const auto breaking = [&](const std::vector<int>& good, const std::vector<int>& all) {
+        for (size_t li = 0; li < l.size(); ++li)
+          if (good[li] < all[li]) return li;
+        return l.size();
+      };
+      const size_t broken = breaking(ok, n), broken_covered = breaking(cov_ok, cov);
       for (const Run& r : runs)
         if (r.pair == i && r.kind == k && r.level < broken && r.correct) {
           ++correct_below;
@@ -301,6 +339,13 @@ int main(int argc, char** argv) {
                   broken == 0 ? "none" : level_label(k, l[broken - 1]).c_str(), secs[secs.size() / 2]);
       for (size_t li = 0; li < l.size(); ++li)
         std::printf(" %s %d(%d)", level_label(k, l[li]).c_str(), ok[li], det[li]);
+      if (k == Kind::Sparsity) {
+        // The paper's criterion: correct whenever every handle got a sample.
+        std::printf("\n%-26s %-9s break %-6s (runs with every class sampled) |", "", "", 
+                    broken_covered == 0 ? "none" : level_label(k, l[broken_covered - 1]).c_str());
+        for (size_t li = 0; li < l.size(); ++li)
+          std::printf(" %s %d/%d", level_label(k, l[li]).c_str(), cov_ok[li], cov[li]);
+      }
       std::printf("\n");
     }
   std::printf("\nconfidence: wrong answers reported as determined %d of %d; correct answers below the breaking "
@@ -310,12 +355,12 @@ int main(int argc, char** argv) {
   if (!args.csv.empty()) {
     std::ofstream out(args.csv);
     out << "pair,kind,level,seed,correct,determined,ratio,margin,evidence,spread,min_agreement,max_fit,uninformative,smoothness,"
-           "inlier_share,seconds,error\n";
+           "inlier_share,covered,max_angle,seconds,error\n";
     for (const Run& r : runs)
       out << '"' << kPairs[r.pair].name << "\"," << kind_name(r.kind) << ','
           << levels(r.kind, args.quick)[r.level] << ',' << r.seed << ',' << r.correct << ',' << r.determined << ','
           << r.ratio << ',' << r.margin << ',' << r.evidence << ',' << r.spread << ',' << r.min_agreement << ',' << r.max_fit << ',' << r.uninformative << ','
-          << r.smoothness << ',' << r.inlier_share << ',' << r.seconds << ",\"" << r.error << "\"\n";
+          << r.smoothness << ',' << r.inlier_share << ',' << r.covered << ',' << r.max_angle << ',' << r.seconds << ",\"" << r.error << "\"\n";
   }
   return 0;
 }

@@ -106,6 +106,12 @@ struct InferOptions {
   /// Resampled inferences for the confidence report (point maps): one without each cross-validation fold of
   /// the correspondences, with the smoothness chosen for the full map (InputMap::resampled_transports).
   bool resample = true;
+  /// Eq. (18) with each edge of B weighted, per column, by the transported field's modulus at its two ends
+  /// (|z_p| |z_q|): where noisy or contradicting correspondences cancel out, the decoded phase is noise and should
+  /// not pull the target C toward a class that does not wind there. Off by default: it also discounts a twist
+  /// concentrated where the field winds fast (docs/robustness.md). Point maps only (operator maps transport unit
+  /// modulus); no effect on the integral objective.
+  bool modulus_weights = false;
   /// Called after each stage with its name and duration in seconds (for progress output).
   std::function<void(const std::string&, double)> on_stage;
 };
@@ -121,15 +127,19 @@ struct InferResult {
   HomologyBasis basis_a, basis_b;
   HarmonicBasis harmonic_a, harmonic_b;
   Eigen::MatrixXcd potentials_a;      ///< periodic potentials z_j = exp(2πiφ_j) of A's forms (|V_A| x 2g)
-  Eigen::MatrixXcd potentials_b;      ///< f(z_j): the potentials transported onto B (|V_B| x 2g)
+  Eigen::MatrixXcd potentials_b;      ///< f(z_j): the potentials transported onto B (|V_B| x 2g), unnormalized
+                                      ///< (InputMap::transport: the modulus is the transport's confidence)
   Eigen::MatrixXd transported_forms;  ///< f(B_A): |E_B| x 2g decoded images of A's harmonic forms
   Eigen::MatrixXd period_matrix;      ///< ∮_{b_i} f(a_j) (2g x 2g): Eq. (16) before rounding
-  MatchingProblem problem;            ///< G and C (C = unconstrained real least-squares cohomology map)
+  MatchingProblem problem;            ///< G and C (C = unconstrained real least-squares cohomology map, modulus-
+                                      ///< weighted per column unless InferOptions::modulus_weights is off)
   /// Cohomology map M̄, homology map M = M̄^{-T}, bounds, runner-up, all under the chosen orientation's
   /// constraint (problem.omega_a = oriented_form(Ω_A, orientation.orientation)).
   MatchingResult matching;
   OrientationEvidence orientation;
-  double residual_constant = 0;       ///< objective of Eq. (17)/(18) = matching.objective + residual_constant
+  /// The part of Eq. (17)/(18) no M̄ can change: objective of Eq. (17)/(18) = matching.objective +
+  /// residual_constant, exactly when every weight is 1 (integral objective, operator maps, modulus_weights off).
+  double residual_constant = 0;
   TransportStats map_stats;
   AnswerConfidence confidence;
   StageTimings timings;               ///< `load` is left for the caller to fill

@@ -61,8 +61,10 @@ struct Correspondences;
 class InputMap {
  public:
   virtual ~InputMap() = default;
-  /// Transports k complex fields on A (|V_A| x k) to unit-modulus fields on B (|V_B| x k). Vertices where the
-  /// transported value has near-zero modulus are left at 0 and counted in stats.near_zero.
+  /// Transports k complex fields on A (|V_A| x k) to fields on B (|V_B| x k). The phase is the transported value;
+  /// the modulus is the transport's confidence: point maps return their least-squares fit unnormalized (about 1
+  /// where the correspondences agree, toward 0 where they cancel out), operator maps unit modulus. Values of
+  /// near-zero modulus are exactly 0 and their vertices counted in stats.near_zero.
   virtual Eigen::MatrixXcd transport(const Eigen::MatrixXcd& fields_on_a, TransportStats& stats) const = 0;
   /// TransportStats::kind: vtpm, v2v, landmarks, samples, fmap, softmap or projection.
   virtual std::string kind() const = 0;
@@ -70,7 +72,8 @@ class InputMap {
   virtual const Correspondences* correspondences() const { return nullptr; }
   /// Point maps: transports of the same fields from subsets of the correspondences, for resampling the
   /// inference: the fits without each of the cross-validation folds (each leaves out a third, fixed
-  /// pseudo-random assignment) at the smoothness transport() used, unit-modulus. Free after transport() of the
+  /// pseudo-random assignment) at the smoothness transport() used, unnormalized like transport(). Free after
+  /// transport() of the
   /// same fields with automatic smoothness (the folds were fitted then). Empty for operator maps.
   virtual std::vector<Eigen::MatrixXcd> resampled_transports(const Eigen::MatrixXcd& /*fields_on_a*/) const {
     return {};

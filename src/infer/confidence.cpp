@@ -37,7 +37,8 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
     for (const Eigen::MatrixXcd& z : map.resampled_transports(prepared.potentials_a)) {
       const MatchingProblem problem =
           infer_detail::matching_problem(prepared, b, decode_forms(b, z), options.objective, options.metric,
-                                         r.orientation.orientation);
+                                         r.orientation.orientation, nullptr, nullptr,
+                                         options.modulus_weights ? &z : nullptr);
       const MatrixXi answer = solve_symplectic_matching(problem, quick).cohomology_map;
       for (Index j = 0; j < n; ++j) {
         agree[size_t(j)] += answer.col(j) == m.cohomology_map.col(j);

@@ -51,7 +51,8 @@ namespace infer_detail {
 
 MatchingProblem matching_problem(const PreparedPair& prepared, const Surface& b, const Eigen::MatrixXd& Y,
                                  Objective objective, FormMetric metric, Orientation orientation,
-                                 double* residual_constant, Eigen::MatrixXd* period_matrix) {
+                                 double* residual_constant, Eigen::MatrixXd* period_matrix,
+                                 const Eigen::MatrixXcd* fields) {
   const Index n = 2 * prepared.genus;
   MatchingProblem problem;
   problem.omega_a = oriented_form(prepared.basis_a.intersection_form, orientation);
@@ -72,6 +73,16 @@ MatchingProblem matching_problem(const PreparedPair& prepared, const Surface& b,
     problem.target = llt.solve(WBB.transpose() * Y);
     const double y_norm = (Y.array().square().colwise() * w.array()).sum();
     residual = std::max(0.0, y_norm - (problem.target.transpose() * problem.gram * problem.target).trace());
+    if (fields) {
+      for (Index j = 0; j < n; ++j) {
+        Eigen::VectorXd wj(b.num_edges());
+        for (Index e = 0; e < b.num_edges(); ++e)
+          wj[e] = w[e] * std::abs((*fields)(b.E()(e, 0), j)) * std::abs((*fields)(b.E()(e, 1), j));
+        const Eigen::MatrixXd WjBB = wj.asDiagonal() * BB;
+        const Eigen::LLT<Eigen::MatrixXd> weighted(BB.transpose() * WjBB);
+        if (weighted.info() == Eigen::Success) problem.target.col(j) = weighted.solve(WjBB.transpose() * Y.col(j));
+      }
+    }
   }
   if (residual_constant) *residual_constant = residual;
   if (period_matrix) *period_matrix = loop_integrals(b, prepared.basis_b.loops, Y);
@@ -183,7 +194,8 @@ InferResult infer_homology_map(const Surface& /*a*/, const Surface& b, const Pre
   t0 = Clock::now();
   infer_detail::OrientedSolve solved = infer_detail::solve_oriented(
       infer_detail::matching_problem(prepared, b, r.transported_forms, options.objective, options.metric,
-                                     Orientation::Preserving, &r.residual_constant),
+                                     Orientation::Preserving, &r.residual_constant, nullptr,
+                                     options.modulus_weights ? &r.potentials_b : nullptr),
       options.matching, options.orientation);
   r.problem = std::move(solved.problem);
   r.matching = std::move(solved.matching);

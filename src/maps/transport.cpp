@@ -48,6 +48,20 @@ std::vector<char> near_zero_rows(const Eigen::MatrixXcd& z, double eps) {
   return bad;
 }
 
+Index zero_near_zero(Eigen::MatrixXcd& z, double eps) {
+  Index rows = 0;
+  for (Index v = 0; v < Index(z.rows()); ++v) {
+    bool small = false;
+    for (Index j = 0; j < Index(z.cols()); ++j)
+      if (std::abs(z(v, j)) < eps) {
+        z(v, j) = 0;
+        small = true;
+      }
+    rows += small;
+  }
+  return rows;
+}
+
 Index normalize_to_unit(Eigen::MatrixXcd& z, double eps) {
   Index rows = 0;
   for (Index v = 0; v < Index(z.rows()); ++v) {
@@ -162,7 +176,7 @@ class CorrespondenceMap final : public InputMap {
     }
     chosen_smoothness_ = stats.smoothness;
     Eigen::MatrixXcd z = fits_->fit(weights_, stats.smoothness, data);
-    stats.near_zero = normalize_to_unit(z, options_.near_zero_modulus);
+    stats.near_zero = zero_near_zero(z, options_.near_zero_modulus);
     return z;
   }
 
@@ -178,7 +192,7 @@ class CorrespondenceMap final : public InputMap {
         folds_.fits.push_back(fits_->fit(c, chosen_smoothness_, data));
     }
     std::vector<Eigen::MatrixXcd> out = folds_.fits;
-    for (Eigen::MatrixXcd& z : out) normalize_to_unit(z, options_.near_zero_modulus);
+    for (Eigen::MatrixXcd& z : out) zero_near_zero(z, options_.near_zero_modulus);
     return out;
   }
 

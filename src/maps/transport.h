@@ -21,6 +21,8 @@ std::vector<char> near_zero_rows(const Eigen::MatrixXcd& z, double eps);
 /// Scales every entry to unit modulus; entries below `eps` become 0. Returns the number of rows with such an
 /// entry.
 Index normalize_to_unit(Eigen::MatrixXcd& z, double eps);
+/// Sets entries below `eps` in modulus to 0 and keeps the others. Returns the number of rows with such an entry.
+Index zero_near_zero(Eigen::MatrixXcd& z, double eps);
 
 /// Operator maps: keeps z (unit-modulus) where !bad and replaces the bad rows by the minimizer of
 /// Σ_good |z(v) − z_v|² + w‖Δz‖², normalized. Sets stats.filled and stats.near_zero. Throws NumericalError

@@ -6,6 +6,7 @@
 #include "homap/infer.h"
 #include "homap/io.h"
 #include "homap/maps.h"
+#include "infer/problem.h"
 #include "maps/transport.h"
 #include "test_meshes.h"
 
@@ -153,4 +154,49 @@ TEST(Robustness, ANearTieIsAmbiguousEvenWhenTheResamplesAgree) {
   bool warned = false;
   for (const std::string& w : r.confidence.warnings) warned |= w.find("near tie") != std::string::npos;
   EXPECT_TRUE(warned);
+}
+
+TEST(Robustness, ModulusWeightsIgnoreWhereTheTransportCancelledOut) {
+  // Identity torus, exact fields except on a band of a quarter of the long way around, where the transported
+  // values do not wind and have modulus 0.05 (contradicting data averaged out). Unweighted, the band pulls each
+  // winding column toward 0; weighted by |z_p| |z_q|, the rest of the torus fixes the class.
+  const Surface t = test::grid_torus(48, 16);
+  const PreparedPair prepared = prepare_pair(t, t);
+  Eigen::MatrixXcd z = prepared.potentials_a;
+  for (Index v = 0; v < t.num_vertices(); ++v)
+    if (v / 16 < 12) z.row(v).setConstant(0.05);
+  const Eigen::MatrixXd Y = decode_forms(t, z);
+  const auto target = [&](const Eigen::MatrixXcd* fields) {
+    return infer_detail::matching_problem(prepared, t, Y, Objective::Alignment, FormMetric::EdgeSum,
+                                          Orientation::Preserving, nullptr, nullptr, fields)
+        .target;
+  };
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(2, 2);
+  const double plain = (target(nullptr) - identity).norm(), weighted = (target(&z) - identity).norm();
+  EXPECT_GT(plain, 0.2);
+  EXPECT_LT(weighted, 0.02);
+  // Unit-modulus fields (operator maps) give the plain fit.
+  Eigen::MatrixXcd unit = z;
+  for (Index i = 0; i < unit.size(); ++i) unit.data()[i] /= std::abs(unit.data()[i]);
+  EXPECT_LT((target(&unit) - target(nullptr)).norm(), 1e-9);
+}
+
+TEST(Robustness, ModulusWeightsKeepKomainusHandlesUnderNoise) {
+  // Komainu by projection, 24 % noise: without the weights the transport loses every column and the completion
+  // swaps the handles (bench_robustness: 0 of 5 seeds right at 24 %); with them the class survives to 40 %.
+  HOMAP_REQUIRE_SHARED(path, kRef + "komainu_b_31k.obj");
+  const Surface a = read_surface(test::shared_data(kRef + "komainu_a_25k.obj"));
+  const Surface b = read_surface(test::shared_data(kRef + "komainu_b_31k.obj"));
+  const PreparedPair prepared = prepare_pair(a, b);
+  const auto dense = projection_map(a, b, {});
+  const MatrixXi truth = infer_homology_map(a, b, prepared, *dense).matching.homology_map;
+  InferOptions weighted, plain;
+  weighted.modulus_weights = true;
+  DegradeOptions noise;
+  noise.noise = 0.24;
+  noise.seed = 1;
+  const auto map =
+      make_correspondence_map(a, b, degrade_correspondences(a, b, *dense->correspondences(), noise), "samples");
+  EXPECT_EQ(infer_homology_map(a, b, prepared, *map, weighted).matching.homology_map, truth);
+  EXPECT_NE(infer_homology_map(a, b, prepared, *map, plain).matching.homology_map, truth);
 }

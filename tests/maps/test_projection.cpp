@@ -79,7 +79,9 @@ TEST(Projection, AlignmentUndoesAMotionBeforeProjecting) {
   TransportStats stats;
   const Eigen::MatrixXcd zb = projection_map(a, b, options)->transport(z, stats);
   EXPECT_EQ(stats.kind, "projection");
-  EXPECT_LT((zb - z).cwiseAbs().maxCoeff(), 1e-8);
+  // The phase is exact; the fit's modulus (its confidence) is 1 up to the smoothing.
+  EXPECT_LT((zb.array() / zb.array().abs() - z.array()).abs().maxCoeff(), 1e-8);
+  EXPECT_LT((zb.array().abs() - 1).abs().maxCoeff(), 1e-3);
   // Without the alignment the shapes do not overlap and the projection is a different map.
   options.align_with.reset();
   EXPECT_GT((projection_map(a, b, options)->transport(z, stats) - z).cwiseAbs().maxCoeff(), 0.1);

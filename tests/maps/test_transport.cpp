@@ -259,7 +259,9 @@ TEST(OperatorMaps, EmptyRowsAreFilledHarmonically) {
   for (Index v = 0; v < nv; ++v) EXPECT_LT(std::abs(zb(v, 0) - z(v, 0)), v % 5 ? 1e-12 : 0.05);
 }
 
-TEST(PointMaps, SparseLandmarksStillGiveUnitFields) {
+TEST(PointMaps, SparseLandmarksGiveUnnormalizedFits) {
+  // The fit's modulus is its confidence (InputMap::transport): about 1 at the exact landmarks, less between
+  // them; its phase decodes to the same forms as the normalized field.
   const Surface s = test::grid_torus(24, 12);
   Correspondences pairs;
   for (Index v = 0; v < s.num_vertices(); v += 23) {
@@ -267,15 +269,21 @@ TEST(PointMaps, SparseLandmarksStillGiveUnitFields) {
     pairs.on_b.push_back(vertex_point(s, v));
   }
   const Eigen::MatrixXd forms = harmonic_forms(s, tree_cotree_basis(s));
+  const Eigen::MatrixXcd z = periodic_potentials(s, forms);
   TransportStats stats;
   const auto map = make_correspondence_map(s, s, pairs, "landmarks");
-  const Eigen::MatrixXcd zb = map->transport(periodic_potentials(s, forms), stats);
+  const Eigen::MatrixXcd zb = map->transport(z, stats);
   EXPECT_EQ(stats.samples, Index(pairs.on_a.size()));
-  for (Index v = 0; v < zb.rows(); ++v)
+  ASSERT_TRUE(zb.allFinite());
+  for (Index v = 0; v < s.num_vertices(); v += 23)
     for (Index j = 0; j < zb.cols(); ++j) {
-      const double r = std::abs(zb(v, j));
-      EXPECT_TRUE(r == 0 || std::abs(r - 1) < 1e-12);
+      EXPECT_GT(std::abs(zb(v, j)), 0.9) << v;
+      EXPECT_LT(std::abs(std::arg(zb(v, j) * std::conj(z(v, j)))), 0.05) << v;
     }
+  EXPECT_LT(zb.cwiseAbs().minCoeff(), 0.99);
+  Eigen::MatrixXcd unit = zb;
+  for (Index i = 0; i < unit.size(); ++i) unit.data()[i] /= std::abs(unit.data()[i]);
+  EXPECT_LT((decode_forms(s, zb) - decode_forms(s, unit)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 // ---- reference pairs ----------------------------------------------------------------------------------------
