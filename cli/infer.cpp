@@ -16,6 +16,7 @@
 #include "homap/maps.h"
 #include "homap/paths.h"
 #include "homap/report.h"
+#include "homap/result_format.h"
 
 namespace homap::cli {
 namespace {

@@ -1,25 +1,19 @@
 // homap solve instance.json [-o result.json] [--time-limit S]: the exact symplectic matching solver alone.
-// Input keys: gram (G), target (C), omega_a, omega_b (lists of lists). Output keys: cohomology_map,
-// homology_map, objective, lower_bound, status, nodes, runner_up ({cohomology_map, objective} or null),
-// uninformative_columns (columns of C nearest to 0), seconds.
+// Input keys: gram (G), target (C), omega_a, omega_b (lists of lists); the output: solve_json
+// (docs/result-format.md).
 #include <fmt/format.h>
 
-#include <cmath>
 #include <iostream>
-#include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "command.h"
-#include "json_file.h"
 #include "options.h"
 #include "homap/error.h"
 #include "homap/io.h"
 #include "homap/matching.h"
+#include "homap/result_format.h"
 
 namespace homap::cli {
 namespace {
-
-using nlohmann::json;
 
 struct SolveArgs {
   std::string input, output;
@@ -29,57 +23,9 @@ struct SolveArgs {
   int threads = 0;
 };
 
-/// A rows x cols matrix from a list of lists; `integral` requires integers. Errors name file, key, entry.
-template <class Matrix>
-Matrix read_matrix(const json& doc, const std::string& file, const char* key, bool integral) {
-  if (!doc.contains(key)) throw InputError(file + ": missing key \"" + key + "\"");
-  const json& rows = doc.at(key);
-  if (!rows.is_array()) throw InputError(file + ": \"" + key + "\" must be a list of lists");
-  const size_t n = rows.size();
-  for (size_t i = 0; i < n; ++i)  // all rows before allocating n x n
-    if (!rows[i].is_array() || rows[i].size() != n)
-      throw InputError(fmt::format("{}: \"{}\" row {} must be a list of {} numbers (the matrix is square)", file,
-                                   key, i, n));
-  Matrix M(n, n);
-  for (size_t i = 0; i < n; ++i) {
-    const json& row = rows[i];
-    for (size_t j = 0; j < n; ++j) {
-      const json& v = row[j];
-      if (!v.is_number())
-        throw InputError(fmt::format("{}: \"{}\" entry ({}, {}) is not a number", file, key, i, j));
-      if (integral) {
-        const double d = v.get<double>();
-        if (!v.is_number_integer() && !(std::isfinite(d) && d == std::round(d)))
-          throw InputError(fmt::format("{}: \"{}\" entry ({}, {}) is not an integer", file, key, i, j));
-        if (std::abs(d) > 1e9) throw InputError(fmt::format("{}: \"{}\" entry ({}, {}) is too large", file, key, i, j));
-        M(i, j) = static_cast<typename Matrix::Scalar>(std::llround(d));
-      } else {
-        M(i, j) = v.get<double>();
-      }
-    }
-  }
-  return M;
-}
-
-json to_json(const MatrixXi& M) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < M.cols(); ++j) row.push_back(M(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 int run(const SolveArgs& args) {
   if (!args.output.empty()) check_output_path(args.output, {args.input});
-  const json doc = read_json_file(args.input);
-  if (!doc.is_object()) throw InputError(args.input + ": expected a JSON object with keys gram, target, omega_a, omega_b");
-  MatchingProblem problem;
-  problem.gram = read_matrix<Eigen::MatrixXd>(doc, args.input, "gram", false);
-  problem.target = read_matrix<Eigen::MatrixXd>(doc, args.input, "target", false);
-  problem.omega_a = read_matrix<MatrixXi>(doc, args.input, "omega_a", true);
-  problem.omega_b = read_matrix<MatrixXi>(doc, args.input, "omega_b", true);
+  const MatchingProblem problem = read_matching_problem(args.input);
 
   MatchingOptions options;
   options.time_limit = args.time_limit;
@@ -97,23 +43,7 @@ int run(const SolveArgs& args) {
     throw InputError(args.input + ": " + e.what());
   }
 
-  json out;
-  out["cohomology_map"] = to_json(r.cohomology_map);
-  out["homology_map"] = to_json(r.homology_map);
-  out["objective"] = r.objective;
-  out["lower_bound"] = r.lower_bound;
-  out["status"] = to_string(r.status);
-  out["nodes"] = r.nodes;
-  if (r.runner_up)
-    out["runner_up"] = json{{"cohomology_map", to_json(*r.runner_up)},
-                            {"homology_map", to_json(*r.runner_up_homology_map)},
-                            {"objective", r.runner_up_objective},
-                            {"differing_columns", r.runner_up_differing_columns}};
-  else
-    out["runner_up"] = nullptr;
-  out["uninformative_columns"] = r.uninformative_columns;
-  out["seconds"] = r.seconds;
-  const std::string text = out.dump(2) + "\n";
+  const std::string text = solve_json(r);
   if (args.output.empty())
     std::cout << text;
   else

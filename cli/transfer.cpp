@@ -3,13 +3,12 @@
 #include <fmt/format.h>
 
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "command.h"
-#include "json_file.h"
 #include "homap/error.h"
 #include "homap/io.h"
 #include "homap/paths.h"
+#include "homap/result_format.h"
 
 namespace homap::cli {
 namespace {
@@ -25,55 +24,9 @@ std::string format_vector(const Eigen::VectorXi& h) {
   return out + "]";
 }
 
-const nlohmann::json& key(const nlohmann::json& j, const std::string& path, const char* name) {
-  if (!j.is_object() || !j.contains(name))
-    throw InputError(fmt::format("{}: key \"{}\" is missing (expected the output of `homap infer`)", path, name));
-  return j.at(name);
-}
-
-MatrixXi read_int_matrix(const nlohmann::json& j, const std::string& path, const char* name) {
-  const auto& m = key(j, path, name);
-  if (!m.is_array() || m.empty() || !m[0].is_array())
-    throw InputError(fmt::format("{}: \"{}\" must be a non-empty list of rows", path, name));
-  for (size_t i = 0; i < m.size(); ++i)  // every row before allocating
-    if (!m[i].is_array() || m[i].size() != m[0].size())
-      throw InputError(fmt::format("{}: \"{}\" row {} does not have {} entries", path, name, i, m[0].size()));
-  MatrixXi out(Index(m.size()), Index(m[0].size()));
-  for (Index i = 0; i < out.rows(); ++i) {
-    for (Index k = 0; k < out.cols(); ++k) {
-      if (!m[i][k].is_number_integer())
-        throw InputError(fmt::format("{}: \"{}\"[{}][{}] is not an integer", path, name, i, k));
-      out(i, k) = m[i][k].get<int>();
-    }
-  }
-  return out;
-}
-
-std::vector<std::vector<Index>> read_vertex_lists(const nlohmann::json& j, const std::string& path, const char* name) {
-  const auto& lists = key(j, path, name);
-  if (!lists.is_array()) throw InputError(fmt::format("{}: \"{}\" must be a list of vertex lists", path, name));
-  std::vector<std::vector<Index>> out;
-  for (std::size_t i = 0; i < lists.size(); ++i) {
-    if (!lists[i].is_array()) throw InputError(fmt::format("{}: \"{}\"[{}] is not a list", path, name, i));
-    std::vector<Index> loop;
-    for (const auto& v : lists[i]) {
-      if (!v.is_number_integer())
-        throw InputError(fmt::format("{}: \"{}\"[{}] holds a non-integer vertex index", path, name, i));
-      loop.push_back(v.get<Index>());
-    }
-    out.push_back(std::move(loop));
-  }
-  return out;
-}
-
-/// The basis stored in result.json, validated against the mesh (vertex range, adjacency, |det Ω| = 1).
+/// A basis stored in result.json (read_result checked vertex range and adjacency): |det Ω| = 1.
 HomologyBasis basis_from_result(const Surface& s, const std::vector<std::vector<Index>>& loops,
                                 const std::string& path, const char* name) {
-  for (std::size_t i = 0; i < loops.size(); ++i)
-    for (Index v : loops[i])
-      if (v < 0 || v >= s.num_vertices())
-        throw InputError(fmt::format("{}: \"{}\" loop {} has vertex {}, but {} has {} vertices (wrong mesh?)", path,
-                                     name, i, v, s.source(), s.num_vertices()));
   try {
     return basis_from_vertex_loops(s, loops);
   } catch (const InputError& e) {
@@ -83,30 +36,19 @@ HomologyBasis basis_from_result(const Surface& s, const std::vector<std::vector<
 
 int run(const TransferArgs& args) {
   check_output_path(args.output, {args.result, args.mesh_a, args.mesh_b, args.loops});
-  const nlohmann::json result = read_json_file(args.result);
+  const nlohmann::json doc = read_json_file(args.result);
   const Surface a = read_surface(args.mesh_a);
   const Surface b = read_surface(args.mesh_b);
   if (a.genus() != b.genus())
     throw InputError(fmt::format("genus mismatch: A ({}) has genus {}, B ({}) has genus {}", args.mesh_a, a.genus(),
                                  args.mesh_b, b.genus()));
-  const MatrixXi m = read_int_matrix(result, args.result, "homology_map");
-  if (m.rows() != 2 * a.genus() || m.cols() != 2 * a.genus())
-    throw InputError(fmt::format("{}: \"homology_map\" is {} x {}, but the meshes have genus {} (needs {} x {})",
-                                 args.result, m.rows(), m.cols(), a.genus(), 2 * a.genus(), 2 * a.genus()));
-  const HomologyBasis basis_a = basis_from_result(a, read_vertex_lists(result, args.result, "basis_a"), args.result,
-                                                  "basis_a");
-  const HomologyBasis basis_b = basis_from_result(b, read_vertex_lists(result, args.result, "basis_b"), args.result,
-                                                  "basis_b");
-  // A reversing map carries Ω_A to −Ω_A (docs/orientation.md); results without the key are older and preserving.
-  std::string orientation = "preserving";
-  if (result.contains("orientation")) {
-    const nlohmann::json& o = result["orientation"];
-    if (!o.is_string() || (o != "preserving" && o != "reversing"))
-      throw InputError(fmt::format("{}: \"orientation\" must be \"preserving\" or \"reversing\", got {}", args.result,
-                                   o.dump()));
-    orientation = o.get<std::string>();
-  }
-  const int sign = orientation == "reversing" ? -1 : 1;
+  const StoredResult result = parse_result(doc, args.result, a, b);
+  const MatrixXi& m = result.homology_map;
+  const HomologyBasis basis_a = basis_from_result(a, result.basis_a, args.result, "basis_a");
+  const HomologyBasis basis_b = basis_from_result(b, result.basis_b, args.result, "basis_b");
+  // A reversing map carries Ω_A to −Ω_A (docs/orientation.md).
+  const std::string orientation = to_string(result.orientation);
+  const int sign = result.orientation == Orientation::Reversing ? -1 : 1;
   if (m.transpose() * basis_b.intersection_form * m != sign * basis_a.intersection_form)
     throw InputError(fmt::format("{}: \"homology_map\" M does not satisfy Mᵀ Ω_B M = {}Ω_A for the stored bases "
                                  "(orientation {})",

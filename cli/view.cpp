@@ -2,15 +2,14 @@
 // the interactive HTML report of a result (and viewer exports), without rerunning the inference.
 #include <fmt/format.h>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "command.h"
-#include "json_file.h"
 #include "homap/error.h"
 #include "homap/harmonic.h"
 #include "homap/homology.h"
 #include "homap/io.h"
 #include "homap/report.h"
+#include "homap/result_format.h"
 
 namespace homap::cli {
 namespace {
@@ -19,14 +18,6 @@ struct ViewArgs {
   std::string result, mesh_a, mesh_b, output, image_cycles, title, export_prefix;
   bool potentials = false;
 };
-
-MatrixXi int_matrix(const nlohmann::json& m) {
-  const Index n = Index(m.size());
-  MatrixXi out(n, n);
-  for (Index i = 0; i < n; ++i)
-    for (Index j = 0; j < n; ++j) out(i, j) = m[i][j].get<int>();
-  return out;
-}
 
 /// φ of the harmonic forms dual to `loops` (A), or of the harmonic forms in the classes `classes` columns (B).
 Eigen::MatrixXd harmonic_potentials(const Surface& s, const std::vector<std::vector<Index>>& loops,
@@ -58,32 +49,26 @@ int run(const ViewArgs& args) {
   const std::vector<std::string> exports = export_paths(args);
   for (const std::string& path : exports) check_output_path(path, inputs);
   const Surface a = read_surface(args.mesh_a), b = read_surface(args.mesh_b);
+  // Validated first, so a result that does not fit the meshes fails before any potential is computed.
+  const StoredResult result = read_result(args.result, a, b);
   ReportInputs in;
   in.a = &a;
   in.b = &b;
-  in.result = read_json_file(args.result);
+  in.result = result.json;
   in.result_source = args.result;
   in.title = args.title;
   if (!args.image_cycles.empty()) in.image_cycles_b = read_vertex_loops(args.image_cycles);
   if (args.potentials) {
-    // Validate first, so a result that does not fit the meshes fails with the report's message.
-    check_report_inputs(in);
-    const auto& r = in.result;
-    const auto loops_a = r["basis_a"].get<std::vector<std::vector<Index>>>();
-    const auto loops_b = r["basis_b"].get<std::vector<std::vector<Index>>>();
-    const MatrixXi cohomology = r.contains("cohomology_map")
-                                    ? int_matrix(r["cohomology_map"])
-                                    : MatrixXi(unimodular_inverse(int_matrix(r["homology_map"])).transpose());
-    in.potentials_a = harmonic_potentials(a, loops_a, nullptr);
-    in.potentials_b = harmonic_potentials(b, loops_b, &cohomology);
+    const MatrixXi cohomology = result.cohomology_map ? *result.cohomology_map
+                                                      : MatrixXi(unimodular_inverse(result.homology_map).transpose());
+    in.potentials_a = harmonic_potentials(a, result.basis_a, nullptr);
+    in.potentials_b = harmonic_potentials(b, result.basis_b, &cohomology);
   }
   OutputBatch outputs;  // the report and every export, or nothing
   write_report_html(args.output, in);
   if (!exports.empty()) {
-    const auto& r = in.result;
-    const auto cycles_a = r["basis_a"].get<std::vector<std::vector<Index>>>();
-    const auto cycles_b =
-        in.image_cycles_b.empty() ? r["basis_b"].get<std::vector<std::vector<Index>>>() : in.image_cycles_b;
+    const auto& cycles_a = result.basis_a;
+    const auto& cycles_b = in.image_cycles_b.empty() ? result.basis_b : in.image_cycles_b;
     write_cycles_obj(exports[0], a, cycles_a);
     write_cycles_ply(exports[1], a, cycles_a);
     write_cycles_obj(exports[2], b, cycles_b);

@@ -158,7 +158,4 @@ InferResult infer_homology_map(const Surface& a, const Surface& b, const Prepare
 AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepared, const InputMap& map,
                                    const InferResult& result, const InferOptions& options);
 
-/// The result as the JSON text documented in docs/result-format.md.
-std::string result_json(const InferResult& result, const Surface& a, const Surface& b);
-
 }  // namespace homap

@@ -22,6 +22,7 @@
 #include "homap/matching.h"
 #include "homap/operators.h"
 #include "homap/paths.h"
+#include "homap/result_format.h"
 #include "homap/testing.h"
 
 namespace py = pybind11;

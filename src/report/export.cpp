@@ -8,7 +8,7 @@
 #include "homap/error.h"
 #include "homap/io.h"
 #include "homap/report.h"
-#include "report/loops.h"
+#include "homap/result_format.h"
 
 namespace homap {
 namespace {
@@ -45,7 +45,7 @@ std::array<unsigned char, 3> cycle_color(int j) {
 
 void write_cycles_obj(const std::string& path, const Surface& surface,
                       const std::vector<std::vector<Index>>& loops) {
-  report_detail::check_vertex_loops(surface, loops, path + ": cycle");
+  check_vertex_loops(surface, loops, path + ": cycle");
   write_atomically(path, [&](std::ostream& out) {
     out << "# homap cycles on " << surface.source() << ": " << loops.size()
         << " closed polylines (l elements, first vertex repeated)\n";
@@ -65,7 +65,7 @@ void write_cycles_obj(const std::string& path, const Surface& surface,
 
 void write_cycles_ply(const std::string& path, const Surface& surface,
                       const std::vector<std::vector<Index>>& loops) {
-  report_detail::check_vertex_loops(surface, loops, path + ": cycle");
+  check_vertex_loops(surface, loops, path + ": cycle");
   size_t vertices = 0;
   for (const auto& loop : loops) vertices += loop.size();
   write_atomically(

@@ -10,7 +10,7 @@
 #include "homap/error.h"
 #include "homap/io.h"
 #include "homap/report.h"
-#include "report/loops.h"
+#include "homap/result_format.h"
 
 namespace homap {
 namespace report_detail {
@@ -84,115 +84,16 @@ struct Blobs {
   }
 };
 
-std::string key_path(const std::string& source, const std::string& key) { return source + ": key '" + key + "'"; }
-
-void require_matrix(const json& r, const std::string& key, size_t n, bool integer, const std::string& source) {
-  const json& m = r.at(key);
-  const auto bad = [&](const std::string& what) { throw InputError(key_path(source, key) + ": " + what); };
-  if (!m.is_array() || m.size() != n) bad("expected a " + std::to_string(n) + " x " + std::to_string(n) + " matrix");
-  for (size_t i = 0; i < n; ++i) {
-    if (!m[i].is_array() || m[i].size() != n)
-      bad("row " + std::to_string(i) + " is not a list of " + std::to_string(n) + " numbers");
-    for (size_t j = 0; j < n; ++j) {
-      const json& x = m[i][j];
-      if (integer ? !x.is_number_integer() : !(x.is_number() && std::isfinite(x.get<double>())))
-        bad("entry (" + std::to_string(i) + ", " + std::to_string(j) + ") is not " +
-            (integer ? "an integer" : "a finite number"));
-    }
-  }
-}
-
-std::vector<std::vector<Index>> read_loops(const json& r, const std::string& key, size_t n, const Surface& s,
-                                           const std::string& source) {
-  const json& loops = r.at(key);
-  if (!loops.is_array() || loops.size() != n)
-    throw InputError(key_path(source, key) + ": expected " + std::to_string(n) + " loops (2g), got " +
-                     (loops.is_array() ? std::to_string(loops.size()) : std::string("no list")));
-  std::vector<std::vector<Index>> out(n);
-  for (size_t j = 0; j < n; ++j) {
-    if (!loops[j].is_array()) throw InputError(key_path(source, key) + ": loop " + std::to_string(j) + " is not a list");
-    for (size_t i = 0; i < loops[j].size(); ++i) {
-      const json& v = loops[j][i];
-      if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= s.num_vertices())
-        throw InputError(key_path(source, key) + " loop " + std::to_string(j) + " position " + std::to_string(i) +
-                         ": " + v.dump() + " is not a vertex of " + s.source() + " (" +
-                         std::to_string(s.num_vertices()) + " vertices)");
-      out[j].push_back(Index(v.get<long long>()));
-    }
-  }
-  report_detail::check_vertex_loops(s, out, key_path(source, key));
-  return out;
-}
-
-/// The viewer reads support, columns[j].{support, agreement, fit} and warnings.
-void validate_confidence(const json& c, size_t n, const std::string& where) {
-  if (!c.is_object() || !c.contains("support") || !c["support"].is_string())
-    throw InputError(where + ": expected an object with a string \"support\"");
-  if (c.contains("columns")) {
-    const json& cols = c["columns"];
-    if (!cols.is_array() || cols.size() != n)
-      throw InputError(where + ".columns: expected an array of " + std::to_string(n) + " objects");
-    for (size_t j = 0; j < n; ++j) {
-      const json& col = cols[j];
-      const auto number_or_null = [&](const char* k) { return col.contains(k) && (col[k].is_number() || col[k].is_null()); };
-      if (!col.is_object() || !col.contains("support") || !col["support"].is_string() || !number_or_null("agreement") ||
-          !number_or_null("fit"))
-        throw InputError(where + ".columns[" + std::to_string(j) +
-                         "]: expected {\"support\": string, \"agreement\": number, \"fit\": number}");
-    }
-  }
-  if (c.contains("warnings")) {
-    if (!c["warnings"].is_array()) throw InputError(where + ".warnings: expected an array of strings");
-    for (const json& w : c["warnings"])
-      if (!w.is_string()) throw InputError(where + ".warnings: expected an array of strings");
-  }
-}
-
-/// Checks that the result fits the meshes; every optional key that is present must have the documented type.
+/// Checks that the result fits the meshes (result_format.h) and that the optional inputs fit too.
 void validate(const ReportInputs& in) {
-  const std::string& src = in.result_source;
   if (!in.a || !in.b) throw InputError("report: both surfaces A and B are required");
-  const json& r = in.result;
-  if (!r.is_object()) throw InputError(src + ": expected a JSON object (the result of homap infer)");
-  for (const char* key : {"genus", "homology_map", "basis_a", "basis_b"})
-    if (!r.contains(key)) throw InputError(key_path(src, key) + " is missing");
-  if (!r["genus"].is_number_integer() || r["genus"].get<long long>() < 0 || r["genus"].get<long long>() > 1000)
-    throw InputError(key_path(src, "genus") + ": expected a non-negative integer, got " + r["genus"].dump());
-  const int g = r["genus"].get<int>();
-  for (const Surface* s : {in.a, in.b})
-    if (s->genus() != g)
-      throw InputError(src + ": genus " + std::to_string(g) + " but " + (s == in.a ? "A" : "B") + " (" +
-                       s->source() + ") has genus " + std::to_string(s->genus()) +
-                       " (are these the meshes the result was computed on?)");
-  const size_t n = 2 * size_t(g);
-  require_matrix(r, "homology_map", n, true, src);
-  for (const char* key : {"cohomology_map", "intersection_form_a", "intersection_form_b"})
-    if (r.contains(key)) require_matrix(r, key, n, true, src);
-  for (const char* key : {"unconstrained_cohomology_map", "period_matrix"})
-    if (r.contains(key)) require_matrix(r, key, n, false, src);
-  for (const char* key : {"objective", "lower_bound", "residual_constant", "runner_up_lower_bound"})
-    if (r.contains(key) && !r[key].is_number()) throw InputError(key_path(src, key) + ": expected a number");
-  if (r.contains("status") && !r["status"].is_string()) throw InputError(key_path(src, "status") + ": expected a string");
-  if (r.contains("orientation") && r["orientation"] != "preserving" && r["orientation"] != "reversing")
-    throw InputError(key_path(src, "orientation") + ": expected \"preserving\" or \"reversing\"");
-  if (r.contains("orientation_evidence") && !r["orientation_evidence"].is_object())
-    throw InputError(key_path(src, "orientation_evidence") + ": expected an object");
-  if (r.contains("runner_up") && !r["runner_up"].is_null()) {
-    const json& ru = r["runner_up"];
-    if (!ru.is_object() || !ru.contains("cohomology_map") || !ru.contains("objective") || !ru["objective"].is_number())
-      throw InputError(key_path(src, "runner_up") + ": expected null or {\"cohomology_map\", \"objective\"}");
-    require_matrix(ru, "cohomology_map", n, true, src + ": runner_up");
-  }
-  if (r.contains("confidence")) validate_confidence(r["confidence"], n, key_path(src, "confidence"));
-  for (const char* key : {"timings", "map", "settings"})
-    if (r.contains(key) && !r[key].is_object()) throw InputError(key_path(src, key) + ": expected an object");
-  read_loops(r, "basis_a", n, *in.a, src);
-  read_loops(r, "basis_b", n, *in.b, src);
+  const StoredResult result = parse_result(in.result, in.result_source, *in.a, *in.b);
+  const size_t n = 2 * size_t(result.genus);
   if (!in.image_cycles_b.empty()) {
     if (in.image_cycles_b.size() != n)
       throw InputError("report: " + std::to_string(in.image_cycles_b.size()) + " image cycles on B given, expected " +
                        std::to_string(n) + " (one per basis cycle of A)");
-    report_detail::check_vertex_loops(*in.b, in.image_cycles_b, "report: image cycle on B,");
+    check_vertex_loops(*in.b, in.image_cycles_b, "report: image cycle on B,");
   }
   if (!in.samples_a.empty() && !in.samples_b.empty() && in.samples_a.size() != in.samples_b.size())
     throw InputError("report: " + std::to_string(in.samples_a.size()) + " samples on A but " +

@@ -53,10 +53,13 @@ TEST_F(SolveCli, SolvesPlantedInstanceAndWritesAllKeys) {
   const CliRun r = run_cli("solve " + in.string() + " -o " + out.string() + " --time-limit 10", dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   json res = json::parse(std::ifstream(out));
-  for (const char* key : {"cohomology_map", "homology_map", "objective", "lower_bound", "status", "nodes",
-                          "runner_up", "uninformative_columns", "seconds"})
+  for (const char* key : {"format", "version", "cohomology_map", "homology_map", "objective", "lower_bound", "status",
+                          "nodes", "runner_up", "runner_up_lower_bound", "runner_up_proven", "unit",
+                          "uninformative_columns", "seconds"})
     EXPECT_TRUE(res.contains(key)) << key;
-  EXPECT_EQ(res.size(), 9u);
+  EXPECT_EQ(res.size(), 14u);
+  EXPECT_EQ(res["format"], "homap-solve");
+  EXPECT_EQ(res["version"], 1);
   EXPECT_EQ(res["uninformative_columns"], json::array());  // a good target: every column informative
   const Mat M = res["cohomology_map"].get<Mat>();
   const Mat H = res["homology_map"].get<Mat>();

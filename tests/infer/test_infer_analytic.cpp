@@ -6,6 +6,7 @@
 #include "homap/error.h"
 #include "homap/generate.h"
 #include "homap/infer.h"
+#include "homap/result_format.h"
 #include "homap/maps.h"
 #include "test_meshes.h"
 
