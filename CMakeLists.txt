@@ -62,11 +62,11 @@ homap_stage(homology  DEPS homap_surface)                                   # tr
 homap_stage(harmonic  DEPS homap_homology homap_operators)                  # harmonic cohomology basis, potentials
 homap_stage(paths     DEPS homap_homology PRIVATE_DEPS fmt::fmt)            # homology-constrained shortest loops, transfer
 homap_stage(matching  DEPS Threads::Threads)                                # exact symplectic matching solver
-homap_stage(maps      DEPS homap_harmonic homap_operators PRIVATE_DEPS homap_io embree) # input maps, transport
+homap_stage(maps      DEPS homap_harmonic homap_operators PRIVATE_DEPS homap_io embree fmt::fmt) # input maps, transport
 homap_stage(degrade   DEPS homap_maps)                                     # sampling, outliers, geodesic noise (Fig. 12)
 homap_stage(infer     DEPS homap_maps homap_matching homap_io nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
 homap_stage(result_format DEPS homap_infer nlohmann_json::nlohmann_json PRIVATE_DEPS homap_io fmt::fmt) # result.json, solve files
-homap_stage(report    DEPS homap_result_format homap_surface homap_io nlohmann_json::nlohmann_json) # HTML report, exports
+homap_stage(report    DEPS homap_result_format homap_paths homap_io nlohmann_json::nlohmann_json) # HTML report, exports
 include(report/viewer/viewer.cmake)                                         # three.js viewer bundled into homap_report
 
 add_library(homap INTERFACE)

@@ -1,11 +1,9 @@
 // homap infer A_MESH B_MESH <exactly one map source> [options] -o result.json
 #include <chrono>
-#include <cstdio>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <iostream>
 #include <limits>
-#include <nlohmann/json.hpp>
 
 #include "command.h"
 #include "options.h"
@@ -13,8 +11,8 @@
 #include "homap/infer.h"
 #include "homap/io.h"
 #include "homap/limits.h"
+#include "homap/map_source.h"
 #include "homap/maps.h"
-#include "homap/paths.h"
 #include "homap/report.h"
 #include "homap/result_format.h"
 
@@ -23,10 +21,7 @@ namespace {
 
 struct InferArgs {
   std::string mesh_a, mesh_b, output, report;
-  std::string vtpm, v2v, p2p_21, samples, softmap, fmap, landmark_pairs;
-  std::vector<std::string> landmarks, fmap_bases, align_landmarks;
-  int fmap_eigen = 0;
-  bool project = false, fmap_transposed = false, softmap_transposed = false, align_scale = false, align_rigid = false;
+  MapSource source;
   Index root_a = -1, root_b = -1;
   std::string loops_a, loops_b;
   std::string objective = "alignment", metric = "edges", orientation = "auto";
@@ -49,68 +44,12 @@ std::string format_matrix(const MatrixXi& m, const std::string& indent) {
   return out;
 }
 
-// Usage errors about the map source, checked before any mesh is read.
-void check_map_source(const InferArgs& o) {
-  const int sources = !o.vtpm.empty() + !o.v2v.empty() + !o.p2p_21.empty() + !o.landmarks.empty() + !o.landmark_pairs.empty() +
-                      !o.samples.empty() + !o.fmap.empty() + !o.softmap.empty() + o.project;
-  if (sources != 1)
-    throw InputError(fmt::format("exactly one map source is needed (--vtpm, --v2v, --p2p-21, --landmarks, --landmark-pairs, "
-                                 "--samples, --fmap, --softmap or --project); {} given",
-                                 sources));
-  if (!o.fmap.empty() && o.fmap_bases.empty() && o.fmap_eigen <= 0)
-    throw InputError("--fmap needs --fmap-bases PHI_A PHI_B or --fmap-eigen K");
-  if (!o.fmap.empty() && !o.fmap_bases.empty() && o.fmap_eigen > 0)
-    throw InputError("--fmap takes either --fmap-bases or --fmap-eigen, not both");
-  if (!o.align_landmarks.empty() && !o.project) throw InputError("--align-landmarks goes with --project");
-  if (o.align_scale && o.align_landmarks.empty()) throw InputError("--align-scale goes with --align-landmarks");
-  if (o.align_rigid && o.align_landmarks.empty()) throw InputError("--align-rigid goes with --align-landmarks");
-  if (o.align_rigid && o.align_scale) throw InputError("--align-rigid and --align-scale exclude each other");
-}
-
 // Every output location, before the first stage: a bad path must not cost the whole run, nor overwrite an input.
 void check_outputs(const InferArgs& o) {
-  std::vector<std::string> inputs = {o.mesh_a, o.mesh_b, o.vtpm, o.v2v, o.p2p_21, o.samples, o.softmap, o.fmap,
-                                     o.landmark_pairs, o.loops_a, o.loops_b};
-  for (const auto* list : {&o.landmarks, &o.fmap_bases, &o.align_landmarks})
-    inputs.insert(inputs.end(), list->begin(), list->end());
+  std::vector<std::string> inputs = o.source.files();
+  inputs.insert(inputs.end(), {o.mesh_a, o.mesh_b, o.loops_a, o.loops_b});
   check_output_path(o.output, inputs);
   if (!o.report.empty()) check_output_path(o.report, inputs);
-}
-
-std::unique_ptr<InputMap> make_map(const InferArgs& o, const Surface& a, const Surface& b) {
-  TransportOptions transport;
-  transport.automatic_smoothness = o.smoothness == "auto";
-  if (!transport.automatic_smoothness) transport.smoothness_weight = std::stod(o.smoothness);
-  if (!o.vtpm.empty()) return vtpm_map(a, b, o.vtpm, transport);
-  if (!o.v2v.empty()) return v2v_map(a, b, o.v2v, transport);
-  if (!o.p2p_21.empty()) return p2p_21_map(a, b, o.p2p_21, transport);
-  if (!o.landmarks.empty()) return landmark_map(a, b, o.landmarks[0], o.landmarks[1], transport);
-  if (!o.landmark_pairs.empty()) return landmark_map(a, b, o.landmark_pairs, transport);
-  if (!o.samples.empty()) return samples_map(a, b, o.samples, transport);
-  if (!o.softmap.empty()) {
-    SoftMapOptions options;
-    options.transposed = o.softmap_transposed;
-    options.transport = transport;
-    return soft_map(a, b, o.softmap, options);
-  }
-  if (!o.fmap.empty()) {
-    FunctionalMapOptions options;
-    options.transposed = o.fmap_transposed;
-    options.transport = transport;
-    if (o.fmap_eigen > 0) {
-      const Eigen::MatrixXd C = read_dense_matrix(o.fmap);
-      if (C.rows() != o.fmap_eigen || C.cols() != o.fmap_eigen)
-        throw InputError(fmt::format("{}: C is {} x {}, but --fmap-eigen {} needs a {} x {} matrix", o.fmap, C.rows(),
-                                     C.cols(), o.fmap_eigen, o.fmap_eigen, o.fmap_eigen));
-      return functional_map(a, b, o.fmap, "", "", options);
-    }
-    return functional_map(a, b, o.fmap, o.fmap_bases[0], o.fmap_bases[1], options);
-  }
-  ProjectionOptions options;
-  options.transport = transport;
-  options.scale = o.align_scale ? AlignScale::Similarity : o.align_rigid ? AlignScale::Rigid : AlignScale::Auto;
-  if (!o.align_landmarks.empty()) options.align_with = read_landmarks(o.align_landmarks[0], o.align_landmarks[1], a, b);
-  return projection_map(a, b, options);
 }
 
 int run_infer(const InferArgs& o) {
@@ -118,7 +57,7 @@ int run_infer(const InferArgs& o) {
   auto log = [&](int min_level, const std::string& line) {
     if (level >= min_level) std::cerr << line << std::endl;
   };
-  check_map_source(o);
+  check_map_source(o.source);  // usage errors before any mesh is read
   check_outputs(o);
   const auto t_start = std::chrono::steady_clock::now();
   const Surface a = read_surface(o.mesh_a);
@@ -154,7 +93,10 @@ int run_infer(const InferArgs& o) {
   };
 
   auto t0 = std::chrono::steady_clock::now();
-  const auto map = make_map(o, a, b);
+  TransportOptions transport;
+  transport.automatic_smoothness = o.smoothness == "auto";
+  if (!transport.automatic_smoothness) transport.smoothness_weight = std::stod(o.smoothness);
+  const auto map = make_input_map(o.source, a, b, transport);
   const double t_map = since(t0);
   log(2, fmt::format("[map]       {:.3f} s  (reading and factorizing)", t_map));
 
@@ -199,37 +141,9 @@ int run_infer(const InferArgs& o) {
   OutputBatch outputs;  // result.json and the report: both or neither
   write_atomically(o.output, [&](std::ostream& out) { out << json; });
   if (!o.report.empty()) {
-    ReportInputs report;
-    report.a = &a;
-    report.b = &b;
-    report.result = nlohmann::json::parse(json);
-    report.result_source = o.output;
-    const auto turns = [](const Eigen::MatrixXcd& z) {
-      Eigen::MatrixXd t(z.rows(), z.cols());
-      for (Index i = 0; i < z.rows(); ++i)
-        for (Index j = 0; j < z.cols(); ++j)
-          t(i, j) = std::abs(z(i, j)) > 0 ? std::arg(z(i, j)) / (2 * M_PI) : std::nan("");
-      return t;
-    };
-    if (const Correspondences* pairs = map->correspondences()) {
-      const size_t stride = std::max<size_t>(1, pairs->on_a.size() / 4000);  // keep the report light
-      for (size_t i = 0; i < pairs->on_a.size(); i += stride) {
-        report.samples_a.push_back(point_position(a, pairs->on_a[i]));
-        report.samples_b.push_back(point_position(b, pairs->on_b[i]));
-      }
-    }
-    report.potentials_a = turns(r.potentials_a);
-    report.potentials_b = turns(r.potentials_b);
-    try {
-      for (Index j = 0; j < 2 * r.genus; ++j) {
-        const Loop image = shortest_loop_in_class(b, r.basis_b, r.matching.homology_map.col(j));
-        report.image_cycles_b.push_back(loop_vertices(b, image));
-      }
-    } catch (const NumericalError& e) {
-      report.image_cycles_b.clear();
-      log(1, std::string("[report]    image cycles unavailable (") + e.what() + "); showing B's basis instead");
-    }
-    write_report_html(o.report, report);
+    std::string note;
+    write_report_html(o.report, inference_report(r, a, b, *map, o.output, &note));
+    if (!note.empty()) log(1, "[report]    " + note);
   }
   outputs.commit();
   if (!o.report.empty()) log(1, "[report]    " + o.report);
@@ -248,35 +162,35 @@ const Registration registration{Command{
       sub.add_option("B_MESH", o->mesh_b, "target surface B (OBJ/OFF/PLY)")->required()->check(CLI::ExistingFile);
       sub.add_option("-o,--output", o->output, "result JSON")->required();
       auto* g = sub.add_option_group("map source", "exactly one");
-      g->add_option("--vtpm", o->vtpm, "vertex-to-point map A -> B (.vtpm)")->check(CLI::ExistingFile);
-      g->add_option("--v2v", o->v2v, "vertex-to-vertex map: one B vertex (or -1) per line per A vertex")
+      g->add_option("--vtpm", o->source.vtpm, "vertex-to-point map A -> B (.vtpm)")->check(CLI::ExistingFile);
+      g->add_option("--v2v", o->source.v2v, "vertex-to-vertex map: one B vertex (or -1) per line per A vertex")
           ->check(CLI::ExistingFile);
-      g->add_option("--p2p-21", o->p2p_21, "the other direction (pyFM's p2p_21): one A vertex (or -1) per line per B vertex")
+      g->add_option("--p2p-21", o->source.p2p_21, "the other direction (pyFM's p2p_21): one A vertex (or -1) per line per B vertex")
           ->check(CLI::ExistingFile);
-      g->add_option("--landmarks", o->landmarks, "paired landmark files on A and B (.pinned or .vts)")
+      g->add_option("--landmarks", o->source.landmarks, "paired landmark files on A and B (.pinned or .vts)")
           ->expected(2)
           ->check(CLI::ExistingFile);
-      g->add_option("--landmark-pairs", o->landmark_pairs, "one file of 'vertex_A vertex_B' lines")
+      g->add_option("--landmark-pairs", o->source.landmark_pairs, "one file of 'vertex_A vertex_B' lines")
           ->check(CLI::ExistingFile);
-      g->add_option("--samples", o->samples, "sample correspondences 'fa ua va fb ub vb' per line")
+      g->add_option("--samples", o->source.samples, "sample correspondences 'fa ua va fb ub vb' per line")
           ->check(CLI::ExistingFile);
-      g->add_option("--fmap", o->fmap, "functional map C (k_B x k_A, A -> B; text or .npy)")->check(CLI::ExistingFile);
-      g->add_option("--softmap", o->softmap, "soft map (Matrix Market, |V_B| x |V_A| rows of weights)")
+      g->add_option("--fmap", o->source.fmap, "functional map C (k_B x k_A, A -> B; text or .npy)")->check(CLI::ExistingFile);
+      g->add_option("--softmap", o->source.softmap, "soft map (Matrix Market, |V_B| x |V_A| rows of weights)")
           ->check(CLI::ExistingFile);
-      g->add_flag("--project", o->project, "closest-point projection of A's vertices onto B");
-      sub.add_option("--fmap-bases", o->fmap_bases, "bases PHI_A (|V_A| x k_A) and PHI_B (|V_B| x k_B)")
+      g->add_flag("--project", o->source.project, "closest-point projection of A's vertices onto B");
+      sub.add_option("--fmap-bases", o->source.fmap_bases, "bases PHI_A (|V_A| x k_A) and PHI_B (|V_B| x k_B)")
           ->expected(2)
           ->check(CLI::ExistingFile);
-      sub.add_option("--fmap-eigen", o->fmap_eigen, "compute both bases: first K cotan-Laplacian eigenfunctions")
+      sub.add_option("--fmap-eigen", o->source.fmap_eigen, "compute both bases: first K cotan-Laplacian eigenfunctions")
           ->check(CLI::PositiveNumber);
-      sub.add_flag("--fmap-transposed", o->fmap_transposed, "the C file stores the k_A x k_B transpose");
-      sub.add_flag("--softmap-transposed", o->softmap_transposed, "the soft map file is |V_A| x |V_B|");
-      sub.add_option("--align-landmarks", o->align_landmarks, "with --project: rigid alignment from landmarks")
+      sub.add_flag("--fmap-transposed", o->source.fmap_transposed, "the C file stores the k_A x k_B transpose");
+      sub.add_flag("--softmap-transposed", o->source.softmap_transposed, "the soft map file is |V_A| x |V_B|");
+      sub.add_option("--align-landmarks", o->source.align_landmarks, "with --project: rigid alignment from landmarks")
           ->expected(2)
           ->check(CLI::ExistingFile);
-      sub.add_flag("--align-scale", o->align_scale,
+      sub.add_flag("--align-scale", o->source.align_scale,
                    "with --align-landmarks: always fit a uniform scale (default: when it pays, see docs/maps.md)");
-      sub.add_flag("--align-rigid", o->align_rigid, "with --align-landmarks: never fit a scale");
+      sub.add_flag("--align-rigid", o->source.align_rigid, "with --align-landmarks: never fit a scale");
       sub.add_option("--root-a", o->root_a, "root vertex of A's tree-cotree basis (default: nearest the centroid)")
           ->check(CLI::Range(0, std::numeric_limits<Index>::max()));
       sub.add_option("--root-b", o->root_b, "root vertex of B's tree-cotree basis")

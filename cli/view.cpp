@@ -5,8 +5,6 @@
 
 #include "command.h"
 #include "homap/error.h"
-#include "homap/harmonic.h"
-#include "homap/homology.h"
 #include "homap/io.h"
 #include "homap/report.h"
 #include "homap/result_format.h"
@@ -18,15 +16,6 @@ struct ViewArgs {
   std::string result, mesh_a, mesh_b, output, image_cycles, title, export_prefix;
   bool potentials = false;
 };
-
-/// φ of the harmonic forms dual to `loops` (A), or of the harmonic forms in the classes `classes` columns (B).
-Eigen::MatrixXd harmonic_potentials(const Surface& s, const std::vector<std::vector<Index>>& loops,
-                                    const MatrixXi* classes) {
-  const HomologyBasis basis = basis_from_vertex_loops(s, loops);
-  Eigen::MatrixXd forms = harmonic_basis(s, basis).forms;
-  if (classes) forms = forms * classes->cast<double>();
-  return integrate_potentials(s, forms, loops.empty() ? 0 : loops[0][0]);
-}
 
 std::vector<VertexField> potential_fields(const Eigen::MatrixXd& phi) {
   std::vector<VertexField> fields;
@@ -51,19 +40,9 @@ int run(const ViewArgs& args) {
   const Surface a = read_surface(args.mesh_a), b = read_surface(args.mesh_b);
   // Validated first, so a result that does not fit the meshes fails before any potential is computed.
   const StoredResult result = read_result(args.result, a, b);
-  ReportInputs in;
-  in.a = &a;
-  in.b = &b;
-  in.result = result.json;
-  in.result_source = args.result;
+  ReportInputs in = stored_result_report(result, a, b, args.potentials);
   in.title = args.title;
   if (!args.image_cycles.empty()) in.image_cycles_b = read_vertex_loops(args.image_cycles);
-  if (args.potentials) {
-    const MatrixXi cohomology = result.cohomology_map ? *result.cohomology_map
-                                                      : MatrixXi(unimodular_inverse(result.homology_map).transpose());
-    in.potentials_a = harmonic_potentials(a, result.basis_a, nullptr);
-    in.potentials_b = harmonic_potentials(b, result.basis_b, &cohomology);
-  }
   OutputBatch outputs;  // the report and every export, or nothing
   write_report_html(args.output, in);
   if (!exports.empty()) {

@@ -1,7 +1,7 @@
 #pragma once
 // Seeing the result: a self-contained interactive HTML report (three.js viewer inlined at build time, geometry
 // embedded as base64 binary arrays) and exports of cycles and vertex fields for MeshLab, Blender, ParaView and
-// Polyscope. Depends only on a result.json (docs/result-format.md) and the two meshes, not on the solver.
+// Polyscope. Showing a stored result needs only the result.json (docs/result-format.md) and the two meshes.
 #include <Eigen/Core>
 #include <array>
 #include <iosfwd>
@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "homap/infer.h"
+#include "homap/result_format.h"
 #include "homap/surface.h"
 
 namespace homap {
@@ -41,6 +43,16 @@ void write_report_html(const std::string& path, const ReportInputs& inputs);
 void write_report_html(std::ostream& out, const ReportInputs& inputs);
 /// The checks write_report_html makes, alone (throws the same InputError).
 void check_report_inputs(const ReportInputs& inputs);
+
+/// The report of an inference just run: its result (as result_json writes it, errors naming result_source), up
+/// to about 4000 of the map's correspondences as samples, the periodic potentials on A and transported onto B,
+/// and per basis cycle of A a shortest loop on B in its image class. When that search runs out of its budget the
+/// report shows B's basis instead and `note` (if given) says why.
+ReportInputs inference_report(const InferResult& result, const Surface& a, const Surface& b, const InputMap& map,
+                              const std::string& result_source, std::string* note = nullptr);
+/// The report of a stored result (read_result); with `potentials`, the periodic potentials of A's harmonic basis
+/// and on B those of the harmonic forms in the classes M̄ e_j the result predicts.
+ReportInputs stored_result_report(const StoredResult& result, const Surface& a, const Surface& b, bool potentials);
 
 /// The bundled viewer script embedded in every report (three.js + OrbitControls + homap's viewer).
 std::string_view report_viewer_script();

@@ -10,10 +10,9 @@ Every function validates its inputs and raises ``ValueError`` naming the argumen
 ``RuntimeError``.
 """
 
-import os
-import time
+import time as _time
 
-import numpy as np
+import numpy as _np
 
 from . import _homap
 from . import _validate as _v
@@ -43,7 +42,7 @@ def read_mesh(path):
     manifold): a ValueError names the file and the first offending element.
     """
     s = _homap.read_surface(_v.existing_file(path, "path"))
-    return np.array(s.V), np.array(s.F)
+    return _np.array(s.V), _np.array(s.F)
 
 
 def write_mesh(path, V, F, binary_ply=True):
@@ -65,7 +64,7 @@ def generate(genus, vertices=10000, family="ring-chain"):
     if family not in _FAMILIES:
         raise ValueError(f"family: expected 'ring-chain' or 'plate', got {family!r}")
     s = _homap.generate_surface(genus, vertices, _FAMILIES[family])
-    return np.array(s.V), np.array(s.F)
+    return _np.array(s.V), _np.array(s.F)
 
 
 # ---- Homology ---------------------------------------------------------------------------------------------------
@@ -89,7 +88,7 @@ def homology_basis(V, F, root=None):
     """
     s = _surface(V, F)
     loops, omega, _ = _homap.homology_basis(s, None, _root(root, s.num_vertices, "root"))
-    return [np.array(loop, dtype=np.int64) for loop in loops], np.array(omega, dtype=np.int64)
+    return [_np.array(loop, dtype=_np.int64) for loop in loops], _np.array(omega, dtype=_np.int64)
 
 
 def harmonic_basis(V, F, loops=None):
@@ -104,7 +103,7 @@ def harmonic_basis(V, F, loops=None):
     if loops is None:
         loops, _, _ = _homap.homology_basis(s, None, -1)
     forms, _ = _homap.harmonic_basis(s, _loops(s, loops, "loops"))
-    return np.array(forms), np.array(s.E)
+    return _np.array(forms), _np.array(s.E)
 
 
 def homology_coordinates(V, F, loops, cycle):
@@ -113,7 +112,7 @@ def homology_coordinates(V, F, loops, cycle):
     s = _surface(V, F)
     basis = _loops(s, loops, "loops")
     cycle = _v.index_array(cycle, "cycle", (None,), 0, s.num_vertices, "vertex index")
-    return np.array(_homap.homology_coordinates(s, basis, cycle.tolist()), dtype=np.int64)
+    return _np.array(_homap.homology_coordinates(s, basis, cycle.tolist()), dtype=_np.int64)
 
 
 def shortest_loop_in_class(V, F, loops, h, through=None, max_starts=8, max_states=20_000_000):
@@ -130,7 +129,7 @@ def shortest_loop_in_class(V, F, loops, h, through=None, max_starts=8, max_state
     through = _root(through, s.num_vertices, "through")
     max_starts = _v.integer(max_starts, "max_starts", 0)
     max_states = _v.integer(max_states, "max_states", 1)
-    return np.array(_homap.shortest_loop_in_class(s, basis, h, through, max_starts, max_states), dtype=np.int64)
+    return _np.array(_homap.shortest_loop_in_class(s, basis, h, through, max_starts, max_states), dtype=_np.int64)
 
 
 def transfer_loops(VA, FA, VB, FB, result, loops_on_a, max_starts=8, max_states=20_000_000):
@@ -152,7 +151,7 @@ def transfer_loops(VA, FA, VB, FB, result, loops_on_a, max_starts=8, max_states=
     max_starts = _v.integer(max_starts, "max_starts", 0)
     max_states = _v.integer(max_states, "max_states", 1)
     images = _homap.transfer_loops(a, basis_a, b, basis_b, M, loops, max_starts, max_states)
-    return [np.array(loop, dtype=np.int64) for loop in images]
+    return [_np.array(loop, dtype=_np.int64) for loop in images]
 
 
 # ---- Operators --------------------------------------------------------------------------------------------------
@@ -164,7 +163,7 @@ def cotan_laplacian(V, F):
 
 def lumped_mass(V, F):
     """Lumped (barycentric) vertex areas, (n,) float64: the diagonal of the mass matrix."""
-    return np.array(_homap.lumped_mass(_surface(V, F)))
+    return _np.array(_homap.lumped_mass(_surface(V, F)))
 
 
 def laplacian_eigenbasis(V, F, k):
@@ -175,7 +174,7 @@ def laplacian_eigenbasis(V, F, k):
     s = _surface(V, F)
     k = _v.integer(k, "k", 1, s.num_vertices)
     evals, phi = _homap.laplacian_eigenbasis(s, k)
-    return np.array(evals), np.array(phi)
+    return _np.array(evals), _np.array(phi)
 
 
 # ---- Input maps -------------------------------------------------------------------------------------------------
@@ -197,6 +196,14 @@ def _landmark_indices(x, a, b, name):
     return ia, ib
 
 
+def _file_map(a, b, smoothness, **fields):
+    """The map of a file source, built by the C++ factory that `homap infer` uses (map_source.h)."""
+    source = _homap.MapSource()
+    for key, value in fields.items():
+        setattr(source, key, value)
+    return _homap.input_map(a, b, source, smoothness)
+
+
 def _correspondences(a, b, vertices_a, face_b, uv_b, kind, smoothness, clamped=0):
     face_a, uv_a = _homap.vertex_points(a, vertices_a)
     return _homap.correspondence_map(a, b, face_a, uv_a, face_b, uv_b, kind, clamped, smoothness)
@@ -204,11 +211,11 @@ def _correspondences(a, b, vertices_a, face_b, uv_b, kind, smoothness, clamped=0
 
 def _vtpm(a, b, vtpm, smoothness):
     if _v.is_path(vtpm):
-        return _homap.file_map(a, b, "vtpm", [_v.existing_file(vtpm, "vtpm")], smoothness)
+        return _file_map(a, b, smoothness, vtpm=_v.existing_file(vtpm, "vtpm"))
     face_b, bary = _pair(vtpm, "vtpm")
     face_b = _v.index_array(face_b, "vtpm[0] (face_b)", (a.num_vertices,), -1, b.num_faces, "face index of B")
     uv = _v.barycentric(bary, a.num_vertices, "vtpm[1] (bary)")
-    has_image = np.flatnonzero(face_b >= 0).astype(np.int32)
+    has_image = _np.flatnonzero(face_b >= 0).astype(_np.int32)
     if has_image.size == 0:
         raise ValueError("vtpm: empty map (every face_b is -1)")
     uv_b, clamped = _homap.clamp_barycentric(uv[has_image])
@@ -217,9 +224,9 @@ def _vtpm(a, b, vtpm, smoothness):
 
 def _v2v(a, b, v2v, smoothness):
     if _v.is_path(v2v):
-        return _homap.file_map(a, b, "v2v", [_v.existing_file(v2v, "v2v")], smoothness)
+        return _file_map(a, b, smoothness, v2v=_v.existing_file(v2v, "v2v"))
     target = _v.index_array(v2v, "v2v", (a.num_vertices,), -1, b.num_vertices, "vertex index of B")
-    has_image = np.flatnonzero(target >= 0).astype(np.int32)
+    has_image = _np.flatnonzero(target >= 0).astype(_np.int32)
     if has_image.size == 0:
         raise ValueError("v2v: empty map (every entry is -1)")
     face_b, uv_b = _homap.vertex_points(b, target[has_image])
@@ -228,9 +235,9 @@ def _v2v(a, b, v2v, smoothness):
 
 def _p2p_21(a, b, p2p_21, smoothness):
     if _v.is_path(p2p_21):
-        return _homap.file_map(a, b, "p2p_21", [_v.existing_file(p2p_21, "p2p_21")], smoothness)
+        return _file_map(a, b, smoothness, p2p_21=_v.existing_file(p2p_21, "p2p_21"))
     source = _v.index_array(p2p_21, "p2p_21", (b.num_vertices,), -1, a.num_vertices, "vertex index of A")
-    has_source = np.flatnonzero(source >= 0).astype(np.int32)
+    has_source = _np.flatnonzero(source >= 0).astype(_np.int32)
     if has_source.size == 0:
         raise ValueError("p2p_21: empty map (every entry is -1)")
     face_a, uv_a = _homap.vertex_points(a, source[has_source])
@@ -240,11 +247,11 @@ def _p2p_21(a, b, p2p_21, smoothness):
 
 def _landmarks(a, b, landmarks, smoothness):
     if _v.is_path(landmarks):  # one file of 'vertex_A vertex_B' lines
-        return _homap.file_map(a, b, "landmark_pairs", [_v.existing_file(landmarks, "landmarks")], smoothness)
+        return _file_map(a, b, smoothness, landmark_pairs=_v.existing_file(landmarks, "landmarks"))
     pa, pb = _pair(landmarks, "landmarks")
     if _v.is_path(pa) and _v.is_path(pb):
         paths = [_v.existing_file(pa, "landmarks[0]"), _v.existing_file(pb, "landmarks[1]")]
-        return _homap.file_map(a, b, "landmarks", paths, smoothness)
+        return _file_map(a, b, smoothness, landmarks=paths)
     ia, ib = _landmark_indices(landmarks, a, b, "landmarks")
     face_b, uv_b = _homap.vertex_points(b, ib)
     return _correspondences(a, b, ia, face_b, uv_b, "landmarks", smoothness)
@@ -252,7 +259,7 @@ def _landmarks(a, b, landmarks, smoothness):
 
 def _samples(a, b, samples, smoothness):
     if _v.is_path(samples):
-        return _homap.file_map(a, b, "samples", [_v.existing_file(samples, "samples")], smoothness)
+        return _file_map(a, b, smoothness, samples=_v.existing_file(samples, "samples"))
     if not isinstance(samples, (tuple, list)) or len(samples) != 4:
         raise ValueError("samples: expected a path or (face_a, bary_a, face_b, bary_b)")
     fa, ba, fb, bb = samples
@@ -308,7 +315,7 @@ def degrade(VA, FA, VB, FB, *, vtpm=None, v2v=None, samples=None, n=2400, keep=N
     noise = _v.real(noise, "noise", 0)
     seed = _v.integer(seed, "seed", 0, 2**63)
     fa, ba, fb, bb = _homap.degrade(a, b, m, n, keep, outliers, noise, seed)
-    return np.array(fa), np.array(ba), np.array(fb), np.array(bb)
+    return _np.array(fa), _np.array(ba), _np.array(fb), _np.array(bb)
 
 
 def _dense_or_file(x, name):
@@ -318,7 +325,7 @@ def _dense_or_file(x, name):
 
 
 def _fmap(a, b, fmap, smoothness, transposed=False):
-    if _v.is_path(fmap) or isinstance(fmap, np.ndarray) or not isinstance(fmap, (tuple, list)) or len(fmap) != 3:
+    if _v.is_path(fmap) or isinstance(fmap, _np.ndarray) or not isinstance(fmap, (tuple, list)) or len(fmap) != 3:
         # C alone used to mean homap's eigenbases, whose signs differ from the user's: a silently wrong answer.
         raise ValueError("fmap: expected (C, PhiA, PhiB), the functional map with the bases it was computed in "
                          "(each an array or a file path), or (C, 'eigen', 'eigen') for homap's Laplacian "
@@ -326,7 +333,7 @@ def _fmap(a, b, fmap, smoothness, transposed=False):
     C, phi_a, phi_b = fmap
     C = _dense_or_file(C, "fmap[0] (C)")
     if transposed:
-        C = np.ascontiguousarray(C.T)
+        C = _np.ascontiguousarray(C.T)
     eigen = [isinstance(x, str) and x == "eigen" for x in (phi_a, phi_b)]
     if eigen[0] != eigen[1] or phi_a is None or phi_b is None:
         raise ValueError("fmap: give both bases PhiA and PhiB, or 'eigen' for both")
@@ -353,7 +360,8 @@ def _fmap(a, b, fmap, smoothness, transposed=False):
 
 def _softmap(a, b, softmap, smoothness, transposed=False):
     if _v.is_path(softmap):
-        return _homap.soft_map_file(a, b, _v.existing_file(softmap, "softmap"), bool(transposed), smoothness)
+        return _file_map(a, b, smoothness, softmap=_v.existing_file(softmap, "softmap"),
+                         softmap_transposed=bool(transposed))
     try:
         import scipy.sparse as sp
     except ImportError:  # pragma: no cover
@@ -365,13 +373,13 @@ def _softmap(a, b, softmap, smoothness, transposed=False):
         raise ValueError(f"softmap: expected shape (n_B, n_A) = ({b.num_vertices}, {a.num_vertices}), got {W.shape}")
     if W.dtype.kind not in "fiu":
         raise ValueError(f"softmap: expected real weights, got dtype {W.dtype}")
-    values = np.asarray(W.data, dtype=np.float64)
-    bad = ~np.isfinite(values) | (values < 0)
+    values = _np.asarray(W.data, dtype=_np.float64)
+    bad = ~_np.isfinite(values) | (values < 0)
     if bad.any():
-        t = int(np.argmax(bad))
+        t = int(_np.argmax(bad))
         raise ValueError(f"softmap: entry ({int(W.row[t])}, {int(W.col[t])}) = {values[t]} is not a finite "
                          "non-negative weight")
-    return _homap.soft_map(a, b, W.row.astype(np.int32), W.col.astype(np.int32), values, b.num_vertices,
+    return _homap.soft_map(a, b, W.row.astype(_np.int32), W.col.astype(_np.int32), values, b.num_vertices,
                            a.num_vertices, False, smoothness)
 
 
@@ -385,17 +393,20 @@ def _projection(a, b, align_landmarks, align_scale, smoothness):
             indices = _landmark_indices(align_landmarks, a, b, "align_landmarks")
             if indices[0].size < 3:
                 raise ValueError(f"align_landmarks: rigid alignment needs at least 3 landmarks, got {indices[0].size}")
-    if align_scale is not None and not isinstance(align_scale, (bool, np.bool_)):
+    if align_scale is not None and not isinstance(align_scale, (bool, _np.bool_)):
         raise ValueError(f"align_scale: expected None (automatic), True or False, got {align_scale!r}")
     if align_scale is not None and align_landmarks is None:
         raise ValueError("infer: align_scale goes with align_landmarks")
-    return _homap.projection_map(a, b, files, indices, None if align_scale is None else bool(align_scale), smoothness)
+    if files:
+        return _file_map(a, b, smoothness, project=True, align_landmarks=files, align_scale=align_scale is True,
+                         align_rigid=align_scale is False)
+    return _homap.projection_map(a, b, indices, None if align_scale is None else bool(align_scale), smoothness)
 
 
 def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, samples=None, fmap=None, softmap=None,
           project=False, align_landmarks=None, align_scale=None, objective="alignment", metric="edges",
           time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness="auto",
-          fmap_transposed=False, softmap_transposed=False, threads=0, orientation="auto"):
+          fmap_transposed=False, softmap_transposed=False, threads=0, orientation="auto", report=None):
     """Infers the homology map A -> B from an input map (the whole method, as ``homap infer``).
 
     A is (VA (n_A, 3), FA (m_A, 3)), B is (VB (n_B, 3), FB (m_B, 3)); both must have the same genus g.
@@ -432,9 +443,12 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
     are solved and the better kept, with a warning when they are close), "preserving" or "reversing" (forced;
     a warning when the data favour the other), docs/orientation.md.
 
+    ``report``: a path: also write the interactive HTML report there, as ``homap infer --report`` (the result,
+    the correspondences, the potentials on A and transported onto B, the image cycles on B); docs/report.md.
+
     Returns a :class:`Result` (the fields of result.json as numpy arrays).
     """
-    t0 = time.perf_counter()
+    t0 = _time.perf_counter()
     given = {"vtpm": vtpm is not None, "v2v": v2v is not None, "p2p_21": p2p_21 is not None,
              "landmarks": landmarks is not None,
              "samples": samples is not None, "fmap": fmap is not None, "softmap": softmap is not None,
@@ -453,7 +467,12 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
         raise ValueError(f"orientation: expected 'auto', 'preserving' or 'reversing', got {orientation!r}")
     time_limit = _v.real(time_limit, "time_limit", 0)
     smoothness = _smoothness(smoothness)
-    threads = _v.integer(threads, "threads", 0, 1025)
+    threads = _v.integer(threads, "threads", 0, _homap.MAX_THREADS + 1)
+    if report is not None:
+        report = _v.path(report, "report")
+        inputs = [x for value in (vtpm, v2v, p2p_21, landmarks, samples, fmap, softmap, align_landmarks)
+                  for x in (value if isinstance(value, (tuple, list)) else [value]) if _v.is_path(x)]
+        _homap.check_output_path(report, [_v.path(x, "input") for x in inputs])  # before the work, as the CLI
 
     a = _surface(VA, FA, "A")
     b = _surface(VB, FB, "B")
@@ -463,7 +482,7 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
     root_b = _root(root_b, b.num_vertices, "root_b")
     loops_a = None if loops_a is None else _loops(a, loops_a, "loops_a")
     loops_b = None if loops_b is None else _loops(b, loops_b, "loops_b")
-    t_load = time.perf_counter() - t0
+    t_load = _time.perf_counter() - t0
 
     kind = chosen[0]
     if kind == "vtpm":
@@ -482,10 +501,10 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
         m = _softmap(a, b, softmap, smoothness, softmap_transposed)
     else:
         m = _projection(a, b, align_landmarks, align_scale, smoothness)
-    t_map = time.perf_counter() - t0 - t_load
+    t_map = _time.perf_counter() - t0 - t_load
 
     text = _homap.infer_json(a, b, m, root_a, root_b, loops_a, loops_b, objective, metric, orientation, time_limit,
-                             threads, t_load, t_map)
+                             threads, t_load, t_map, report)
     return Result.from_json(text)
 
 
@@ -504,7 +523,7 @@ def benchmark_instance(genus, sigma, index):
     index = _v.integer(index, "index", 0, 2**31)  # the C++ index is a 32-bit int
     out = _homap.benchmark_matching_instance(genus, sigma, index)
     for key in ("omega_a", "omega_b", "planted"):
-        out[key] = np.asarray(out[key], dtype=np.int64)
+        out[key] = _np.asarray(out[key], dtype=_np.int64)
     return out
 
 
@@ -517,33 +536,28 @@ def solve(G, C, omega_a, omega_b, time_limit=60, runner_up=True, runner_up_gap=4
     up to best + runner_up_gap · det(G)^{1/n}. ``threads``: search threads (0: one per core); answers and node
     counts do not depend on it. Same problem and output as ``homap solve``.
 
-    Returns a dict: "cohomology_map" and "homology_map" (M = M̄⁻ᵀ) (n, n) int64, "objective", "lower_bound",
-    "status" ("optimal" | "time_limit"), "nodes", "runner_up" (None or {"cohomology_map", "homology_map",
-    "objective", "differing_columns"}),
-    "runner_up_lower_bound", "runner_up_proven", "unit" (det(G)^{1/n}), "uninformative_columns" (columns j of C
-    nearest to 0: the data says nothing about them), "seconds".
+    Returns a dict with the fields ``homap solve`` writes (docs/result-format.md), the matrices as (n, n) int64:
+    "format" ("homap-solve"), "version", "cohomology_map" and "homology_map" (M = M̄⁻ᵀ), "objective",
+    "lower_bound", "status" ("optimal" | "time_limit"), "nodes", "runner_up" (None or {"cohomology_map",
+    "homology_map", "objective", "differing_columns"}), "runner_up_lower_bound", "runner_up_proven", "unit"
+    (det(G)^{1/n}), "uninformative_columns" (columns j of C nearest to 0: the data says nothing about them),
+    "seconds". Errors the solver detects (G not symmetric or not positive definite, Ω not antisymmetric or not
+    unimodular) name G "gram" and C "target", as the keys of a ``homap solve`` instance.
     """
     G = _v.real_array(G, "G", (None, None))
     n = G.shape[0]
     if G.shape != (n, n) or n == 0 or n % 2:
         raise ValueError(f"G: expected an (n, n) matrix with n = 2g > 0, got shape {G.shape}")
-    asym = np.abs(G - G.T) > 1e-9 * np.abs(G).max()  # the C++ solver's tolerance
-    if asym.any():
-        i, j = np.argwhere(asym)[0]
-        raise ValueError(f"G: not symmetric at entry ({i}, {j})")
     C = _v.real_array(C, "C", (n, n))
     omega_a = _v.integer_matrix(omega_a, "omega_a", (n, n))
     omega_b = _v.integer_matrix(omega_b, "omega_b", (n, n))
-    for om, name in ((omega_a, "omega_a"), (omega_b, "omega_b")):
-        if (om != -om.T).any():
-            raise ValueError(f"{name}: not antisymmetric")
     time_limit = _v.real(time_limit, "time_limit", 0)
     runner_up_gap = _v.real(runner_up_gap, "runner_up_gap", 0)
-    threads = _v.integer(threads, "threads", 0, 1025)
+    threads = _v.integer(threads, "threads", 0, _homap.MAX_THREADS + 1)
     out = _homap.solve(G, C, omega_a, omega_b, time_limit, bool(runner_up), runner_up_gap, threads)
     for key in ("cohomology_map", "homology_map"):
-        out[key] = np.asarray(out[key], dtype=np.int64)
+        out[key] = _np.asarray(out[key], dtype=_np.int64)
     if out["runner_up"] is not None:
         for key in ("cohomology_map", "homology_map"):
-            out["runner_up"][key] = np.asarray(out["runner_up"][key], dtype=np.int64)
+            out["runner_up"][key] = _np.asarray(out["runner_up"][key], dtype=_np.int64)
     return out

@@ -1,14 +1,15 @@
-"""The result of homap.infer: the fields of result.json (docs/result-format.md) as numpy arrays."""
+"""The result of homap.infer: the fields of result.json (docs/result-format.md) as numpy arrays. The C++
+reader (include/homap/result_format.h) validates them; here they are only converted."""
 
 import json
 
 import numpy as np
 
+from . import _homap
 from . import _validate
 
 _INT_MATRICES = ("homology_map", "cohomology_map", "intersection_form_a", "intersection_form_b")
 _REAL_MATRICES = ("unconstrained_cohomology_map", "period_matrix")
-_REQUIRED = ("genus", "homology_map", "basis_a", "basis_b")
 
 
 def _int_matrix(rows):
@@ -67,7 +68,7 @@ class Result:
                 value = dict(value)
                 if value.get("other_cohomology_map") is not None:
                     value["other_cohomology_map"] = _int_matrix(value["other_cohomology_map"])
-            elif key == "solver":
+            elif key == "solver" and "gram" in value:
                 value = dict(value, gram=_real_matrix(value["gram"]))
             elif isinstance(value, dict):
                 value = dict(value)
@@ -80,21 +81,11 @@ class Result:
 
     @classmethod
     def from_json(cls, text, source="result"):
-        """A Result from result.json text (e.g. written by `homap infer`). Raises ValueError (naming ``source``)
-        unless the text is a JSON object with the keys of a result."""
-        try:
-            data = json.loads(text)
-        except (ValueError, TypeError, RecursionError) as e:  # RecursionError: arrays nested 1e5 deep
-            raise ValueError(f"{source}: not valid JSON ({e})") from None
-        if not isinstance(data, dict):
-            raise ValueError(f"{source}: expected a JSON object (the result of homap infer), got {type(data).__name__}")
-        missing = [key for key in _REQUIRED if key not in data]
-        if missing:
-            raise ValueError(f"{source}: not a homap result: missing {', '.join(map(repr, missing))}")
-        try:
-            return cls(data)
-        except (ValueError, TypeError, KeyError, AttributeError) as e:
-            raise ValueError(f"{source}: malformed result ({type(e).__name__}: {e})") from None
+        """A Result from result.json text (e.g. written by `homap infer`). Raises ValueError (naming ``source``
+        and the key) unless the text is a result of a version this homap reads (docs/result-format.md)."""
+        if not isinstance(text, (str, bytes)):
+            raise ValueError(f"{source}: expected JSON text, got {type(text).__name__}")
+        return cls(_homap.parse_result(text, str(source)))
 
     @classmethod
     def load(cls, path):

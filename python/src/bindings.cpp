@@ -1,6 +1,7 @@
-// The pybind11 extension `homap._homap`: a thin layer over the C++ library. Input validation with friendly
-// messages lives in the pure-Python package; here arrays are converted (numpy <-> Eigen) and C++ errors are
-// translated (InputError -> ValueError, NumericalError -> RuntimeError, both with the C++ message).
+// The pybind11 extension `homap._homap`: a thin layer over the C++ library. The pure-Python package checks
+// what only it can name (argument types, array shapes and index ranges, before any copy into C++); the rest is
+// validated here by the library. Arrays are converted (numpy <-> Eigen) and C++ errors are translated
+// (InputError -> ValueError, NumericalError -> RuntimeError, both with the C++ message).
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
@@ -18,10 +19,12 @@
 #include "homap/homology.h"
 #include "homap/infer.h"
 #include "homap/io.h"
+#include "homap/map_source.h"
 #include "homap/maps.h"
 #include "homap/matching.h"
 #include "homap/operators.h"
 #include "homap/paths.h"
+#include "homap/report.h"
 #include "homap/result_format.h"
 #include "homap/testing.h"
 
@@ -66,6 +69,29 @@ VertexLoops vertex_loops(const Surface& s, const HomologyBasis& basis) {
   return loops;
 }
 
+// JSON data as Python objects (the formats nest at most 64 levels: parse_json refuses deeper).
+py::object to_python(const nlohmann::json& j) {
+  using T = nlohmann::json::value_t;
+  switch (j.type()) {
+    case T::boolean: return py::bool_(j.get<bool>());
+    case T::number_integer: return py::int_(j.get<long long>());
+    case T::number_unsigned: return py::int_(j.get<unsigned long long>());
+    case T::number_float: return py::float_(j.get<double>());
+    case T::string: return py::str(j.get<std::string>());
+    case T::array: {
+      py::list out;
+      for (const auto& x : j) out.append(to_python(x));
+      return out;
+    }
+    case T::object: {
+      py::dict out;
+      for (const auto& [key, value] : j.items()) out[py::str(key)] = to_python(value);
+      return out;
+    }
+    default: return py::none();  // null (binary and discarded values do not occur in parsed text)
+  }
+}
+
 HomologyBasis basis_of(const Surface& s, const std::optional<VertexLoops>& loops, Index root) {
   if (loops) return basis_from_vertex_loops(s, *loops);
   return tree_cotree_basis(s, {root});
@@ -98,13 +124,9 @@ PYBIND11_MODULE(_homap, m) {
       .def_property_readonly("num_faces", &Surface::num_faces)
       .def_property_readonly("num_edges", &Surface::num_edges);
 
-  m.def("read_mesh_arrays", [](const std::string& path) {
-    MeshArrays mesh = read_mesh_arrays(path);
-    return py::make_tuple(std::move(mesh.V), std::move(mesh.F));
-  });
   m.def("read_surface", &read_surface);
+  m.def("check_output_path", &check_output_path, py::arg("path"), py::arg("inputs") = std::vector<std::string>{});
   m.def("write_mesh", &write_mesh, py::arg("path"), py::arg("V"), py::arg("F"), py::arg("binary_ply") = true);
-  m.def("read_vertex_loops", &read_vertex_loops);
   m.def("generate_surface", [](int genus, Index vertices, const std::string& family) {
     GenerateOptions options;
     options.genus = genus;
@@ -206,20 +228,26 @@ PYBIND11_MODULE(_homap, m) {
         return make_correspondence_map(a, b, std::move(pairs), kind, clamped, transport_options(smoothness));
       },
       keep_surfaces, keep_b);
+  py::class_<MapSource>(m, "MapSource")
+      .def(py::init<>())
+      .def_readwrite("vtpm", &MapSource::vtpm)
+      .def_readwrite("v2v", &MapSource::v2v)
+      .def_readwrite("p2p_21", &MapSource::p2p_21)
+      .def_readwrite("samples", &MapSource::samples)
+      .def_readwrite("softmap", &MapSource::softmap)
+      .def_readwrite("landmark_pairs", &MapSource::landmark_pairs)
+      .def_readwrite("landmarks", &MapSource::landmarks)
+      .def_readwrite("project", &MapSource::project)
+      .def_readwrite("softmap_transposed", &MapSource::softmap_transposed)
+      .def_readwrite("align_landmarks", &MapSource::align_landmarks)
+      .def_readwrite("align_scale", &MapSource::align_scale)
+      .def_readwrite("align_rigid", &MapSource::align_rigid);
   m.def(
-      "file_map",
-      [](const Surface& a, const Surface& b, const std::string& kind, const std::vector<std::string>& paths,
-         std::optional<double> smoothness) -> std::unique_ptr<InputMap> {
-        const TransportOptions t = transport_options(smoothness);
-        if (kind == "vtpm") return vtpm_map(a, b, paths.at(0), t);
-        if (kind == "v2v") return v2v_map(a, b, paths.at(0), t);
-        if (kind == "p2p_21") return p2p_21_map(a, b, paths.at(0), t);
-        if (kind == "samples") return samples_map(a, b, paths.at(0), t);
-        if (kind == "landmarks") return landmark_map(a, b, paths.at(0), paths.at(1), t);
-        if (kind == "landmark_pairs") return landmark_map(a, b, paths.at(0), t);
-        throw InputError("unknown map file kind '" + kind + "'");
+      "input_map",
+      [](const Surface& a, const Surface& b, const MapSource& source, std::optional<double> smoothness) {
+        return make_input_map(source, a, b, transport_options(smoothness));
       },
-      keep_surfaces, keep_b);
+      keep_surfaces, keep_b, "The map a file source describes (map_source.h), as `homap infer` builds it.");
   m.def(
       "functional_map",
       [](const Surface& a, const Surface& b, Eigen::MatrixXd C, Eigen::MatrixXd phi_a, Eigen::MatrixXd phi_b,
@@ -228,16 +256,6 @@ PYBIND11_MODULE(_homap, m) {
         options.transposed = transposed;
         options.transport = transport_options(smoothness);
         return make_functional_map(a, b, std::move(C), std::move(phi_a), std::move(phi_b), options);
-      },
-      keep_surfaces, keep_b);
-  m.def(
-      "functional_map_files",
-      [](const Surface& a, const Surface& b, const std::string& c_path, const std::string& phi_a,
-         const std::string& phi_b, bool transposed, std::optional<double> smoothness) {
-        FunctionalMapOptions options;
-        options.transposed = transposed;
-        options.transport = transport_options(smoothness);
-        return functional_map(a, b, c_path, phi_a, phi_b, options);
       },
       keep_surfaces, keep_b);
   m.def(
@@ -276,23 +294,12 @@ PYBIND11_MODULE(_homap, m) {
       },
       keep_surfaces, keep_b);
   m.def(
-      "soft_map_file",
-      [](const Surface& a, const Surface& b, const std::string& path, bool transposed, std::optional<double> smoothness) {
-        SoftMapOptions options;
-        options.transposed = transposed;
-        options.transport = transport_options(smoothness);
-        return soft_map(a, b, path, options);
-      },
-      keep_surfaces, keep_b);
-  m.def(
       "projection_map",
-      [](const Surface& a, const Surface& b, std::optional<std::vector<std::string>> landmark_files,
-         std::optional<std::pair<VectorXi, VectorXi>> landmark_vertices, std::optional<bool> with_scale,
-         std::optional<double> smoothness) {
+      [](const Surface& a, const Surface& b, std::optional<std::pair<VectorXi, VectorXi>> landmark_vertices,
+         std::optional<bool> with_scale, std::optional<double> smoothness) {
         ProjectionOptions options;
         options.scale = !with_scale ? AlignScale::Auto : *with_scale ? AlignScale::Similarity : AlignScale::Rigid;
         options.transport = transport_options(smoothness);
-        if (landmark_files) options.align_with = read_landmarks(landmark_files->at(0), landmark_files->at(1), a, b);
         if (landmark_vertices) {
           Correspondences pairs;
           for (Index i = 0; i < landmark_vertices->first.size(); ++i) {
@@ -311,11 +318,8 @@ PYBIND11_MODULE(_homap, m) {
       [](const Surface& a, const Surface& b, const InputMap& map, Index root_a, Index root_b,
          std::optional<VertexLoops> loops_a, std::optional<VertexLoops> loops_b, const std::string& objective,
          const std::string& metric, const std::string& orientation, double time_limit, int threads,
-         double load_seconds, double map_seconds) {
+         double load_seconds, double map_seconds, std::optional<std::string> report) {
         const auto t0 = std::chrono::steady_clock::now();
-        if (a.genus() != b.genus())
-          throw InputError("genus mismatch: A (" + a.source() + ") has genus " + std::to_string(a.genus()) +
-                           ", B (" + b.source() + ") has genus " + std::to_string(b.genus()));
         InferOptions options;
         options.basis_a.root = root_a;
         options.basis_b.root = root_b;
@@ -332,6 +336,7 @@ PYBIND11_MODULE(_homap, m) {
         r.timings.transport += map_seconds;
         r.timings.total = load_seconds + map_seconds +
                           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (report) write_report_html(*report, inference_report(r, a, b, map, "result"));
         return result_json(r, a, b);
       },
       py::call_guard<py::gil_scoped_release>());
@@ -351,32 +356,15 @@ PYBIND11_MODULE(_homap, m) {
           py::gil_scoped_release release;
           r = solve_symplectic_matching(problem, options);
         }
-        py::dict out;
-        out["cohomology_map"] = r.cohomology_map;
-        out["homology_map"] = r.homology_map;
-        out["objective"] = r.objective;
-        out["lower_bound"] = r.lower_bound;
-        out["status"] = to_string(r.status);
-        out["nodes"] = r.nodes;
-        if (r.runner_up) {
-          py::dict ru;
-          ru["cohomology_map"] = *r.runner_up;
-          ru["homology_map"] = *r.runner_up_homology_map;
-          ru["objective"] = r.runner_up_objective;
-          ru["differing_columns"] = r.runner_up_differing_columns;
-          out["runner_up"] = ru;
-        } else {
-          out["runner_up"] = py::none();
-        }
-        out["runner_up_lower_bound"] = r.runner_up_objective;
-        out["runner_up_proven"] = r.runner_up_proven;
-        out["unit"] = r.unit;
-        out["uninformative_columns"] = r.uninformative_columns;
-        out["seconds"] = r.seconds;
-        return out;
+        return to_python(nlohmann::json::parse(solve_json(r)));  // the fields `homap solve` writes
       },
       py::arg("gram"), py::arg("target"), py::arg("omega_a"), py::arg("omega_b"), py::arg("time_limit") = 60.0,
       py::arg("runner_up") = true, py::arg("runner_up_gap") = 4.0, py::arg("threads") = 0);
+  m.attr("MAX_THREADS") = MatchingOptions::kMaxThreads;
+  m.def(
+      "parse_result",
+      [](const std::string& text, const std::string& source) { return to_python(parse_result_text(text, source).json); },
+      "The validated result.json document (result_format.h) as Python data; ValueError naming source and key.");
   m.def(
       "benchmark_matching_instance",
       [](int genus, double sigma, int index) {
@@ -390,8 +378,4 @@ PYBIND11_MODULE(_homap, m) {
         return out;
       },
       py::arg("genus"), py::arg("sigma"), py::arg("index"));
-  m.def("matching_objective", [](Eigen::MatrixXd gram, Eigen::MatrixXd target, const MatrixXi& cohomology_map) {
-    const MatchingProblem problem{std::move(gram), std::move(target), {}, {}};
-    return matching_objective(problem, cohomology_map);
-  });
 }

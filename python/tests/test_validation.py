@@ -342,11 +342,11 @@ J = np.array([[0, 1], [-1, 0]])
 @pytest.mark.parametrize("args,message", [
     ((np.eye(3), np.eye(3), J, J), r"G: expected an \(n, n\) matrix with n = 2g > 0"),
     ((np.ones((2, 3)), np.eye(2), J, J), r"G: expected an \(n, n\) matrix"),
-    ((np.array([[1, 0.5], [0, 1]]), np.eye(2), J, J), r"G: not symmetric at entry \(0, 1\)"),
+    ((np.array([[1, 0.5], [0, 1]]), np.eye(2), J, J), r"gram is not symmetric at entry \(0, 1\)"),  # from C++
     ((np.eye(2), np.eye(4), J, J), r"C: expected shape \(2, 2\)"),
     ((np.eye(2), np.array([[1, np.nan], [0, 1]]), J, J), "C: row 0 is not finite"),
     ((np.eye(2), np.eye(2), J * 0.5, J), "omega_a: row 0 has non-integer"),
-    ((np.eye(2), np.eye(2), J, np.ones((2, 2))), "omega_b: not antisymmetric"),
+    ((np.eye(2), np.eye(2), J, np.ones((2, 2))), "omega_b is not antisymmetric at entry"),  # from C++
     ((np.eye(2), np.eye(2), J, np.eye(4)), r"omega_b: expected shape \(2, 2\)"),
     ((-np.eye(2), np.eye(2), J, J), "positive definite|SPD"),  # from C++
     ((np.eye(2), np.eye(2), 2 * J, J), "unimodular"),  # from C++
@@ -400,15 +400,15 @@ def test_result_load_errors(tmp_path):
     with pytest.raises(ValueError, match="array.json: expected a JSON object"):
         homap.Result.load(tmp_path / "array.json")
     (tmp_path / "other.json").write_text('{"genus": 1}')
-    with pytest.raises(ValueError, match="not a homap result: missing 'homology_map'"):
+    with pytest.raises(ValueError, match="other.json: not a homap result: keys 'homology_map', 'basis_a', 'basis_b' are missing"):
         homap.Result.load(tmp_path / "other.json")
     (tmp_path / "broken.json").write_text('{"genus": ')
-    with pytest.raises(ValueError, match="broken.json: not valid JSON"):
+    with pytest.raises(ValueError, match="broken.json: invalid JSON"):
         homap.Result.load(tmp_path / "broken.json")
     (tmp_path / "deep.json").write_text("[" * 100000 + "]" * 100000)
-    with pytest.raises(ValueError, match="deep.json: not valid JSON"):
+    with pytest.raises(ValueError, match="deep.json: invalid JSON: nested deeper than 64 levels"):
         homap.Result.load(tmp_path / "deep.json")
-    with pytest.raises(ValueError, match="malformed result"):
+    with pytest.raises(ValueError, match="result: key 'homology_map': expected a 2 x 2 matrix"):
         homap.Result.from_json('{"genus": 1, "homology_map": 5, "basis_a": [], "basis_b": []}')
 
 
