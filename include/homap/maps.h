@@ -116,7 +116,9 @@ Eigen::MatrixXd transport_forms(const Surface& a, const Surface& b, const Eigen:
 SurfacePoint vertex_point(const Surface& s, Index v);
 /// Position of a surface point.
 Eigen::Vector3d point_position(const Surface& s, const SurfacePoint& p);
-/// Barycentric coordinates (w0, w1, w2) = (1−u−v, u, v) within |excess| ≤ 1e-3 of the triangle are clamped
+/// How far barycentric coordinates may lie outside [0, 1] and still be clamped into the triangle.
+inline constexpr double kBarycentricTolerance = 1e-3;
+/// Barycentric coordinates (w0, w1, w2) = (1−u−v, u, v) within kBarycentricTolerance of the triangle are clamped
 /// into it (returns true when clamped); returns std::nullopt for non-finite or farther-out coordinates.
 std::optional<bool> clamp_barycentric(double& u, double& v);
 

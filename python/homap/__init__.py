@@ -59,8 +59,8 @@ def generate(genus, vertices=10000, family="ring-chain"):
     holes). ``vertices`` is the approximate vertex count (8 .. 20,000,000). Returns ``(V, F)``: V (n, 3)
     float64, F (m, 3) int32.
     """
-    genus = _v.integer(genus, "genus", 0, 65)
-    vertices = _v.integer(vertices, "vertices", 8, 20_000_001)
+    genus = _v.integer(genus, "genus", -2**31, 2**31)  # the bounds are C++'s (generate.h)
+    vertices = _v.integer(vertices, "vertices", -2**31, 2**31)
     if family not in _FAMILIES:
         raise ValueError(f"family: expected 'ring-chain' or 'plate', got {family!r}")
     s = _homap.generate_surface(genus, vertices, _FAMILIES[family])
@@ -373,12 +373,7 @@ def _softmap(a, b, softmap, smoothness, transposed=False):
         raise ValueError(f"softmap: expected shape (n_B, n_A) = ({b.num_vertices}, {a.num_vertices}), got {W.shape}")
     if W.dtype.kind not in "fiu":
         raise ValueError(f"softmap: expected real weights, got dtype {W.dtype}")
-    values = _np.asarray(W.data, dtype=_np.float64)
-    bad = ~_np.isfinite(values) | (values < 0)
-    if bad.any():
-        t = int(_np.argmax(bad))
-        raise ValueError(f"softmap: entry ({int(W.row[t])}, {int(W.col[t])}) = {values[t]} is not a finite "
-                         "non-negative weight")
+    values = _np.asarray(W.data, dtype=_np.float64)  # C++ checks that every weight is finite and >= 0
     return _homap.soft_map(a, b, W.row.astype(_np.int32), W.col.astype(_np.int32), values, b.num_vertices,
                            a.num_vertices, False, smoothness)
 

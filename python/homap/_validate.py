@@ -1,16 +1,20 @@
-"""Input validation for the public API: every check raises ValueError naming the argument, the offending
-element and what is wrong, before anything reaches C++."""
+"""Input validation for the public API: the checks that only Python can make, before anything is copied into
+C++ (argument types, array shapes and dtypes, index ranges: an index out of range must not reach a C++ array).
+Each raises ValueError naming the argument, the offending element and what is wrong. What the C++ library
+checks itself (bounds, tolerances, solver preconditions) it reports, as ValueError with its message."""
 
 import numbers
 import os
 
 import numpy as np
 
+from . import _homap
+
 _INT32_MAX = np.iinfo(np.int32).max
 
-# Barycentric weights farther than this outside [0, 1] are errors; closer ones are clamped (as the C++ readers).
-BARYCENTRIC_TOLERANCE = 1e-3
-# |w0 + w1 + w2 - 1| allowed for barycentric rows given as arrays.
+# Barycentric weights farther than this outside [0, 1] are errors; closer ones are clamped (the C++ readers' bound).
+BARYCENTRIC_TOLERANCE = _homap.BARYCENTRIC_TOLERANCE
+# |w0 + w1 + w2 - 1| allowed for barycentric rows given as arrays (only arrays carry all three weights).
 BARYCENTRIC_SUM_TOLERANCE = 1e-6
 
 

@@ -361,6 +361,7 @@ PYBIND11_MODULE(_homap, m) {
       py::arg("gram"), py::arg("target"), py::arg("omega_a"), py::arg("omega_b"), py::arg("time_limit") = 60.0,
       py::arg("runner_up") = true, py::arg("runner_up_gap") = 4.0, py::arg("threads") = 0);
   m.attr("MAX_THREADS") = MatchingOptions::kMaxThreads;
+  m.attr("BARYCENTRIC_TOLERANCE") = kBarycentricTolerance;
   m.def(
       "parse_result",
       [](const std::string& text, const std::string& source) { return to_python(parse_result_text(text, source).json); },

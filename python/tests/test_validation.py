@@ -92,10 +92,10 @@ def test_write_read_mesh_round_trip(torus, tmp_path):
 
 
 @pytest.mark.parametrize("kwargs,message", [
-    (dict(genus=-1), "genus: -1 is below"),
+    (dict(genus=-1), r"generate: genus -1 is outside \[0, 64\]"),  # from C++
     (dict(genus=1.5), "genus: expected an integer"),
     (dict(genus=True), "genus: expected an integer"),
-    (dict(genus=1, vertices=5), "vertices: 5 is below"),
+    (dict(genus=1, vertices=5), r"generate: target vertex count 5 is outside \[8, 20000000\]"),  # from C++
     (dict(genus=1, family="donut"), "family: expected 'ring-chain' or 'plate'"),
 ])
 def test_generate_validation(kwargs, message):
@@ -327,7 +327,7 @@ def test_softmap_validation(pair):
     with pytest.raises(ValueError, match=rf"softmap: expected shape \(n_B, n_A\) = \({nb}, {na}\)"):
         homap.infer(*pair, softmap=sp.eye(na, nb, format="csr"))
     W = sp.csr_matrix((np.array([1.0, -2.0]), ([0, 4], [0, 3])), shape=(nb, na))
-    with pytest.raises(ValueError, match=r"softmap: entry \(4, 3\) = -2.0 is not a finite non-negative weight"):
+    with pytest.raises(ValueError, match=r"softmap: entry \(4, 3\) = -2 is negative or not finite"):  # from C++
         homap.infer(*pair, softmap=W)
     W = sp.csr_matrix((np.array([1.0, np.inf]), ([0, 4], [0, 3])), shape=(nb, na))
     with pytest.raises(ValueError, match=r"softmap: entry \(4, 3\) = inf"):

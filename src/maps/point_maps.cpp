@@ -15,7 +15,6 @@ using maps_detail::TextLines;
 
 namespace {
 // Barycentric excursions up to this size are rounding in the writer and get clamped; larger ones are errors.
-constexpr double kBarycentricTolerance = 1e-3;
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),

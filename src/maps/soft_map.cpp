@@ -1,4 +1,6 @@
 // Soft maps: a non-negative sparse matrix of weights (Matrix Market), rows normalized.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -105,8 +107,8 @@ class SoftMap final : public InputMap {
     for (Index k = 0; k < W.outerSize(); ++k)
       for (SparseMatrix::InnerIterator it(W, k); it; ++it) {
         if (!std::isfinite(it.value()) || it.value() < 0)
-          throw InputError(name + ": entry (" + std::to_string(it.row()) + ", " + std::to_string(it.col()) +
-                           ") is negative or not finite");
+          throw InputError(fmt::format("{}: entry ({}, {}) = {} is negative or not finite", name, it.row(), it.col(),
+                                       it.value()));
         row_sum[it.row()] += it.value();
       }
     empty_.assign(size_t(W.rows()), 0);
