@@ -25,6 +25,7 @@ class Result:
 
     With n = 2g:
 
+    - ``format``, ``version``: "homap-result", 1 (absent in results written before the schema was versioned)
     - ``genus``: g
     - ``homology_map``: (n, n) int64 M, coordinates on A's basis -> coordinates on B's basis; Mᵀ Ω_B M = Ω_A
       for an orientation-preserving map, −Ω_A for a reversing one
