@@ -41,8 +41,6 @@ struct ReportInputs {
 /// consecutive loop vertices not adjacent, sample or potential sizes wrong, non-finite values).
 void write_report_html(const std::string& path, const ReportInputs& inputs);
 void write_report_html(std::ostream& out, const ReportInputs& inputs);
-/// The checks write_report_html makes, alone (throws the same InputError).
-void check_report_inputs(const ReportInputs& inputs);
 
 /// The report of an inference just run: its result (as result_json writes it, errors naming result_source), up
 /// to about 4000 of the map's correspondences as samples, the periodic potentials on A and transported onto B,

@@ -185,8 +185,6 @@ std::string file_name(const std::string& path) { return std::filesystem::path(pa
 
 }  // namespace
 
-void check_report_inputs(const ReportInputs& inputs) { validate(inputs); }
-
 void write_report_html(std::ostream& out, const ReportInputs& in) {
   validate(in);
   const int g = in.result["genus"].get<int>();
