@@ -27,6 +27,7 @@ struct InferArgs {
   std::string objective = "alignment", metric = "edges", orientation = "auto";
   double time_limit = 60;
   std::string smoothness = "auto";
+  bool modulus_weights = false;
   int threads = 0;
 };
 
@@ -77,6 +78,7 @@ int run_infer(const InferArgs& o) {
   options.objective = parse_objective(o.objective);
   options.metric = parse_form_metric(o.metric);
   options.orientation = parse_orientation_mode(o.orientation);
+  options.modulus_weights = o.modulus_weights;
   options.matching.time_limit = o.time_limit;
   options.matching.threads = o.threads;
   double last_progress = 0;
@@ -213,6 +215,10 @@ const Registration registration{Command{
                      "weight of the harmonic regularizer in transport: auto (default: chosen per point map by "
                      "cross-validation) or a number in (0, 1e6]")
           ->check(auto_or_finite_in(0, limits::kMaxSmoothness));
+      sub.add_flag("--modulus-weights", o->modulus_weights,
+                   "point maps: weight Eq. 18's fit by the transported fields' modulus (keeps thin handles under "
+                   "noise, discounts concentrated twists; columns where the plain fit answers otherwise are "
+                   "reported ambiguous; docs/robustness.md)");
       sub.add_option("--report", o->report, "also write a self-contained interactive HTML report");
       return [o] { return run_infer(*o); };
     }}};

@@ -124,6 +124,7 @@ struct InferResult {
   int genus = 0;
   Objective objective = Objective::Alignment;
   FormMetric metric = FormMetric::EdgeSum;
+  bool modulus_weights = false;  ///< InferOptions::modulus_weights as used
   HomologyBasis basis_a, basis_b;
   HarmonicBasis harmonic_a, harmonic_b;
   Eigen::MatrixXcd potentials_a;      ///< periodic potentials z_j = exp(2πiφ_j) of A's forms (|V_A| x 2g)

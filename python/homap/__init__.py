@@ -401,7 +401,8 @@ def _projection(a, b, align_landmarks, align_scale, smoothness):
 def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, samples=None, fmap=None, softmap=None,
           project=False, align_landmarks=None, align_scale=None, objective="alignment", metric="edges",
           time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness="auto",
-          fmap_transposed=False, softmap_transposed=False, threads=0, orientation="auto", report=None):
+          fmap_transposed=False, softmap_transposed=False, threads=0, orientation="auto", report=None,
+          modulus_weights=False):
     """Infers the homology map A -> B from an input map (the whole method, as ``homap infer``).
 
     A is (VA (n_A, 3), FA (m_A, 3)), B is (VB (n_B, 3), FB (m_B, 3)); both must have the same genus g.
@@ -436,7 +437,10 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
     cross-validation on the correspondences, a number fixes it; ``threads`` solver threads (0: one per core; the
     answer does not depend on it); ``orientation`` "auto" (decided by the data: both constraints Mᵀ Ω_B M = ±Ω_A
     are solved and the better kept, with a warning when they are close), "preserving" or "reversing" (forced;
-    a warning when the data favour the other), docs/orientation.md.
+    a warning when the data favour the other), docs/orientation.md. ``modulus_weights`` (point maps, as
+    ``--modulus-weights``): weight the fit of Eq. (18) by the transported fields' modulus; keeps thin handles under
+    heavy noise but discounts a twist concentrated in a narrow band, so columns where the plain fit answers
+    otherwise are reported ambiguous (docs/robustness.md).
 
     ``report``: a path: also write the interactive HTML report there, as ``homap infer --report`` (the result,
     the correspondences, the potentials on A and transported onto B, the image cycles on B); docs/report.md.
@@ -463,6 +467,8 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
     time_limit = _v.real(time_limit, "time_limit", 0)
     smoothness = _smoothness(smoothness)
     threads = _v.integer(threads, "threads", 0, _homap.MAX_THREADS + 1)
+    if not isinstance(modulus_weights, (bool, _np.bool_)):
+        raise ValueError(f"modulus_weights: expected True or False, got {modulus_weights!r}")
     if report is not None:
         report = _v.path(report, "report")
         inputs = [x for value in (vtpm, v2v, p2p_21, landmarks, samples, fmap, softmap, align_landmarks)
@@ -499,7 +505,7 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
     t_map = _time.perf_counter() - t0 - t_load
 
     text = _homap.infer_json(a, b, m, root_a, root_b, loops_a, loops_b, objective, metric, orientation, time_limit,
-                             threads, t_load, t_map, report)
+                             threads, t_load, t_map, report, modulus_weights)
     return Result.from_json(text)
 
 

@@ -60,3 +60,18 @@ def test_bad_arguments(example):
         homap.degrade(*mesh_args(example), vtpm=example["vtpm"], n=0)
     p = run_cli("degrade", example["A"], example["B"], "-o", "/tmp/never-written.samples")
     assert p.returncode == 2 and "exactly one map to degrade" in p.stderr
+
+
+def test_modulus_weights_never_make_the_concentrated_twist_confidently_wrong(example):
+    # homap example's twist sits in a narrow band, where noise lowers the transported modulus most: the weighted
+    # fit loses the twist at 4 % noise (docs/robustness.md), and the plain fit's different answer must show.
+    samples = homap.degrade(*mesh_args(example), vtpm=example["vtpm"], noise=0.04, seed=2)
+    plain = homap.infer(*mesh_args(example), samples=samples)
+    weighted = homap.infer(*mesh_args(example), samples=samples, modulus_weights=True)
+    assert plain.settings["modulus_weights"] is False and weighted.settings["modulus_weights"] is True
+    assert plain.homology_map.tolist() == example["cli"]["homology_map"]
+    assert weighted.homology_map.tolist() != example["cli"]["homology_map"]
+    assert not weighted.determined
+    assert any("without modulus weights" in w for w in weighted.confidence["warnings"])
+    with pytest.raises(ValueError, match="modulus_weights"):
+        homap.infer(*mesh_args(example), samples=samples, modulus_weights="yes")

@@ -26,12 +26,13 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
     const Eigen::VectorXd e = C.col(j) - mj;
     c.columns[size_t(j)].fit = std::sqrt(e.dot(G * e) / mj.dot(G * mj));
   }
+  // The resampled and cross-check inferences: no runner-up, one thread, at most 2 s each.
+  MatchingOptions quick = options.matching;
+  quick.runner_up = false;
+  quick.progress = nullptr;
+  quick.threads = 1;
+  quick.time_limit = std::min(options.matching.time_limit, 2.0);
   if (options.resample) {
-    MatchingOptions quick = options.matching;
-    quick.runner_up = false;
-    quick.progress = nullptr;
-    quick.threads = 1;
-    quick.time_limit = std::min(options.matching.time_limit, 2.0);
     std::vector<int> agree(size_t(n), 0);
     double spread = 0;
     for (const Eigen::MatrixXcd& z : map.resampled_transports(prepared.potentials_a)) {
@@ -57,6 +58,18 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
   }
   c.margin = (m.runner_up_objective - m.objective) / m.unit;
 
+  // Modulus weights discount low-modulus regions, which can hold a concentrated twist's evidence: where the plain
+  // fit answers otherwise, the map does not decide between them (docs/robustness.md).
+  std::vector<int> weight_dependent;
+  if (options.modulus_weights && options.objective == Objective::Alignment && map.correspondences()) {
+    const MatrixXi plain = solve_symplectic_matching(
+        infer_detail::matching_problem(prepared, b, r.transported_forms, options.objective, options.metric,
+                                       r.orientation.orientation),
+        quick).cohomology_map;
+    for (Index j = 0; j < n; ++j)
+      if (plain.col(j) != m.cohomology_map.col(j)) weight_dependent.push_back(int(j));
+  }
+
   const bool near_tie = c.resamples > 0 && m.runner_up && c.evidence < kNearTieEvidence;
   const auto contains = [](const std::vector<int>& v, Index j) { return std::find(v.begin(), v.end(), int(j)) != v.end(); };
   std::vector<int> unstable, loose, tied;
@@ -67,6 +80,7 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
       col.support = Support::Ambiguous;
       if (col.agreement == 1) tied.push_back(int(j));
     }
+    if (contains(weight_dependent, j)) col.support = Support::Ambiguous;
     if (col.agreement < 1) {
       col.support = Support::Ambiguous;
       unstable.push_back(int(j));
@@ -80,6 +94,10 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
     c.warnings.push_back(fmt::format("column(s) {} change when the inference is repeated without a third of the "
                                      "correspondences: the map does not determine them",
                                      fmt::join(unstable, ", ")));
+  if (!weight_dependent.empty())
+    c.warnings.push_back(fmt::format("column(s) {} differ from the answer without modulus weights: the map does not "
+                                     "decide between the two",
+                                     fmt::join(weight_dependent, ", ")));
   if (!tied.empty())
     c.warnings.push_back(fmt::format("near tie: the runner-up differs in column(s) {} and is within the measured noise "
                                      "(evidence {:.2g} < {:g}: at least {:.0f} % as likely as the answer)",

@@ -137,6 +137,7 @@ InferResult infer_homology_map(const Surface& /*a*/, const Surface& b, const Pre
   r.genus = prepared.genus;
   r.objective = options.objective;
   r.metric = options.metric;
+  r.modulus_weights = options.modulus_weights;
   const auto t_start = Clock::now();
   r.basis_a = prepared.basis_a;
   r.basis_b = prepared.basis_b;

@@ -71,7 +71,8 @@ std::string result_json(const InferResult& r, const Surface& a, const Surface& b
   }
   j["settings"] = {{"objective", to_string(r.objective)},
                    {"metric", to_string(r.metric)},
-                   {"orientation", to_string(r.orientation.mode)}};
+                   {"orientation", to_string(r.orientation.mode)},
+                   {"modulus_weights", r.modulus_weights}};
   j["solver"] = {{"nodes", r.matching.nodes},
                  {"seconds", r.matching.seconds},
                  {"gram", matrix_json(r.problem.gram)}};
