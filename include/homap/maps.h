@@ -125,7 +125,7 @@ inline constexpr double kBarycentricTolerance = 1e-3;
 /// into it (returns true when clamped); returns std::nullopt for non-finite or farther-out coordinates.
 std::optional<bool> clamp_barycentric(double& u, double& v);
 
-// ---- 1. Vertex-to-point map (.vtpm, format in shared/data/README.md) --------------------------------------
+// ---- 1. Vertex-to-point map (.vtpm, format in docs/maps.md) -------------------------------------------------
 
 /// Images of A's vertices on B (face -1: no image) and the number of clamped coordinates.
 struct VertexToPointMap {
