@@ -156,6 +156,7 @@ struct Run {
   bool correct = false, determined = false, failed = false;
   double ratio = 0, seconds = 0, margin = 0, evidence = 0, spread = 0, min_agreement = 1, max_fit = 0, smoothness = 0, inlier_share = 1;
   double max_angle = 0;  // largest sine of the G-angle between a column of C and of the answer (scale-free fit)
+  double max_deviation = 0;  // largest |C_ij − M̄_ij|: how far the worst coordinate is from rounding to the answer
   int uninformative = 0;
   bool covered = true;  // every class's potential sampled at better than half-turn spacing (every_class_sampled)
   std::string error;
@@ -280,6 +281,7 @@ int main(int argc, char** argv) {
           const Eigen::VectorXd c = r.problem.target.col(j), m = r.matching.cohomology_map.col(j).cast<double>();
           const double cos2 = std::pow(c.dot(G * m), 2) / std::max(1e-300, c.dot(G * c) * m.dot(G * m));
           run.max_angle = std::max(run.max_angle, std::sqrt(std::max(0.0, 1 - cos2)));
+          run.max_deviation = std::max(run.max_deviation, (c - m).cwiseAbs().maxCoeff());
         }
         run.smoothness = r.map_stats.smoothness;
         run.inlier_share = r.map_stats.inlier_share;
@@ -355,12 +357,12 @@ int main(int argc, char** argv) {
   if (!args.csv.empty()) {
     std::ofstream out(args.csv);
     out << "pair,kind,level,seed,correct,determined,ratio,margin,evidence,spread,min_agreement,max_fit,uninformative,smoothness,"
-           "inlier_share,covered,max_angle,seconds,error\n";
+           "inlier_share,covered,max_angle,max_deviation,seconds,error\n";
     for (const Run& r : runs)
       out << '"' << kPairs[r.pair].name << "\"," << kind_name(r.kind) << ','
           << levels(r.kind, args.quick)[r.level] << ',' << r.seed << ',' << r.correct << ',' << r.determined << ','
           << r.ratio << ',' << r.margin << ',' << r.evidence << ',' << r.spread << ',' << r.min_agreement << ',' << r.max_fit << ',' << r.uninformative << ','
-          << r.smoothness << ',' << r.inlier_share << ',' << r.covered << ',' << r.max_angle << ',' << r.seconds << ",\"" << r.error << "\"\n";
+          << r.smoothness << ',' << r.inlier_share << ',' << r.covered << ',' << r.max_angle << ',' << r.max_deviation << ',' << r.seconds << ",\"" << r.error << "\"\n";
   }
   return 0;
 }
