@@ -55,16 +55,21 @@ def at(F, Z, face, bary):
     return np.einsum("ij,ijk->ik", bary, Z[F[face]])
 
 
-def nearest_vertex_map(VA, VB, FB):
-    """Komainu has no dense map: closest vertex of B (as barycentric samples), like the projection's first guess."""
-    _, nearest = cKDTree(VB).query(VA)
-    corner = np.full(len(VB), -1)
+def vertex_points(V, F, vertices):
+    """Each given vertex as a surface point (face, barycentric coordinates) at a corner of one of its faces."""
+    corner = np.full(len(V), -1)
     for c in range(3):
-        corner[FB[:, c]] = np.arange(len(FB)) * 3 + c
-    face, c = corner[nearest] // 3, corner[nearest] % 3
-    bary = np.zeros((len(VA), 3))
-    bary[np.arange(len(VA)), c] = 1.0
+        corner[F[:, c]] = np.arange(len(F)) * 3 + c
+    face, c = corner[vertices] // 3, corner[vertices] % 3
+    bary = np.zeros((len(vertices), 3))
+    bary[np.arange(len(vertices)), c] = 1.0
     return face, bary
+
+
+def nearest_vertex_samples(VA, FA, VB, FB):
+    """Komainu has no dense map: every vertex of A with B's closest vertex, like the projection's first guess."""
+    _, nearest = cKDTree(VB).query(VA)
+    return (*vertex_points(VA, FA, np.arange(len(VA))), *vertex_points(VB, FB, nearest))
 
 
 def main():
@@ -86,15 +91,7 @@ def main():
         VA, FA = homap.read_mesh(d / fa_name)
         VB, FB = homap.read_mesh(d / fb_name)
         if vtpm is None:
-            face, bary = nearest_vertex_map(VA, VB, FB)
-            source = dict(samples=(np.arange(len(VA)) * 0 + 0, None, face, bary))
-            # samples = (face_a, bary_a, face_b, bary_b): vertex i of A as a corner of one of its faces
-            corner = np.full(len(VA), -1)
-            for c in range(3):
-                corner[FA[:, c]] = np.arange(len(FA)) * 3 + c
-            ba = np.zeros((len(VA), 3))
-            ba[np.arange(len(VA)), corner % 3] = 1.0
-            source = dict(samples=(corner // 3, ba, face, bary))
+            source = dict(samples=nearest_vertex_samples(VA, FA, VB, FB))
             result = homap.infer(VA, FA, VB, FB, project=True)
         else:
             source = dict(vtpm=d / vtpm)

@@ -12,28 +12,9 @@ import argparse
 import pathlib
 
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.csgraph as csgraph
 
 import homap
-
-
-def potentials(V, F, loops):
-    """exp(2πiφ) of the harmonic forms dual to `loops`, φ integrated along a spanning tree."""
-    forms, E = homap.harmonic_basis(V, F, loops)
-    n = len(V)
-    g = sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n, n))
-    order, parent = csgraph.breadth_first_order(g + g.T, 0, directed=False, return_predecessors=True)
-    edge = {(int(i), int(j)): e for e, (i, j) in enumerate(E)}
-    phi = np.zeros((n, forms.shape[1]))
-    for v in order[1:]:
-        p = parent[v]
-        phi[v] = phi[p] + (forms[edge[(p, v)]] if p < v else -forms[edge[(v, p)]])
-    return np.exp(2j * np.pi * phi)
-
-
-def at(F, Z, face, bary):
-    return np.einsum("ij,ijk->ik", bary, Z[F[face]])
+from noise_coherence import at, potentials
 
 
 def main():

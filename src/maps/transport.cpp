@@ -63,20 +63,9 @@ Index zero_near_zero(Eigen::MatrixXcd& z, double eps) {
 }
 
 Index normalize_to_unit(Eigen::MatrixXcd& z, double eps) {
-  Index rows = 0;
-  for (Index v = 0; v < Index(z.rows()); ++v) {
-    bool small = false;
-    for (Index j = 0; j < Index(z.cols()); ++j) {
-      const double r = std::abs(z(v, j));
-      if (r >= eps) {
-        z(v, j) /= r;
-      } else {
-        z(v, j) = 0;
-        small = true;
-      }
-    }
-    rows += small;
-  }
+  const Index rows = zero_near_zero(z, eps);
+  for (Index i = 0; i < z.size(); ++i)
+    if (z.data()[i] != 0.0) z.data()[i] /= std::abs(z.data()[i]);
   return rows;
 }
 
