@@ -6,7 +6,7 @@
 //
 // Usage: bench_robustness [--quick] [--seeds N] [--pairs SUBSTR[,SUBSTR...]] [--kinds noise,outliers,sparsity]
 //                         [--samples N] [--workers N] [--csv FILE] [--data DIR] [--smoothness auto|W]
-//                         [--no-consensus] [--modulus-weights] [--no-resample]
+//                         [--no-consensus] [--modulus-weights] [--no-resample] [--example DIR]
 // --quick: 3 seeds and every other level (for development). Default data: ../shared/data/reference.
 // The paper's transport: --smoothness 0.001 --no-consensus.
 #include <algorithm>
@@ -45,7 +45,8 @@ struct DensePair {
   std::string name, a, b, vtpm;  // vtpm empty: closest-point projection of A onto B
 };
 
-const std::vector<DensePair> kPairs = {
+// The reference pairs; --example DIR appends `homap example --out DIR`'s pair (a twist in a narrow band).
+std::vector<DensePair> pairs = {
     {"double torus id", "double_torus_round_iso.obj", "double_torus_blocky.obj",
      "double_torus_round_iso_on_blocky_id.vtpm"},
     {"double torus handle twist", "double_torus_round_iso.obj", "double_torus_blocky.obj",
@@ -92,7 +93,7 @@ struct Args {
   Index samples = 2400;
   std::vector<std::string> pairs;
   std::vector<Kind> kinds = {Kind::Noise, Kind::Outliers, Kind::Sparsity};
-  std::string csv, data = HOMAP_SHARED_DATA "/reference";
+  std::string csv, data = HOMAP_SHARED_DATA "/reference", example;
   TransportOptions transport;
   bool resample = true, modulus_weights = false;
 };
@@ -131,6 +132,8 @@ Args parse(int argc, char** argv) {
       a.csv = value();
     } else if (k == "--data") {
       a.data = value();
+    } else if (k == "--example") {
+      a.example = std::filesystem::absolute(value()).string();
     } else if (k == "--smoothness") {
       const std::string v = value();
       a.transport.automatic_smoothness = v == "auto";
@@ -205,10 +208,13 @@ int main(int argc, char** argv) {
     std::cout << "bench_robustness: skipped, no reference data at " << args.data << "\n";
     return 0;
   }
+  if (!args.example.empty())
+    pairs.push_back({"example twist", args.example + "/A.obj", args.example + "/B.obj", args.example + "/twist.vtpm"});
+  const auto in_data = [&](const std::string& f) { return !f.empty() && f[0] == '/' ? f : args.data + "/" + f; };
   std::vector<size_t> chosen;
-  for (size_t i = 0; i < kPairs.size(); ++i) {
+  for (size_t i = 0; i < pairs.size(); ++i) {
     bool take = args.pairs.empty();
-    for (const std::string& p : args.pairs) take |= kPairs[i].name.find(p) != std::string::npos;
+    for (const std::string& p : args.pairs) take |= pairs[i].name.find(p) != std::string::npos;
     if (take) chosen.push_back(i);
   }
   InferOptions infer_options;
@@ -219,16 +225,16 @@ int main(int argc, char** argv) {
 
   // Surfaces, bases, dense maps and their answers.
   std::map<std::string, std::pair<std::shared_ptr<Surface>, std::shared_ptr<Surface>>> meshes;
-  std::vector<PairData> data(kPairs.size());
+  std::vector<PairData> data(pairs.size());
   const auto t_setup = Clock::now();
   for (size_t i : chosen) {
-    const DensePair& p = kPairs[i];
+    const DensePair& p = pairs[i];
     PairData& d = data[i];
-    d.a = std::make_unique<Surface>(read_surface(args.data + "/" + p.a));
-    d.b = std::make_unique<Surface>(read_surface(args.data + "/" + p.b));
+    d.a = std::make_unique<Surface>(read_surface(in_data(p.a)));
+    d.b = std::make_unique<Surface>(read_surface(in_data(p.b)));
     d.prepared = std::make_unique<PreparedPair>(prepare_pair(*d.a, *d.b, infer_options));
     std::unique_ptr<InputMap> map = p.vtpm.empty() ? projection_map(*d.a, *d.b, {})
-                                                   : vtpm_map(*d.a, *d.b, args.data + "/" + p.vtpm);
+                                                   : vtpm_map(*d.a, *d.b, in_data(p.vtpm));
     d.dense = *map->correspondences();
     d.truth = infer_homology_map(*d.a, *d.b, *d.prepared, *map, infer_options).matching.homology_map;
   }
@@ -321,7 +327,7 @@ int main(int argc, char** argv) {
             ++wrong;
             wrong_determined += r.determined;
           }
-          if (r.failed) std::fprintf(stderr, "%s %s %zu seed %d: %s\n", kPairs[i].name.c_str(), kind_name(k), r.level,
+          if (r.failed) std::fprintf(stderr, "%s %s %zu seed %d: %s\n", pairs[i].name.c_str(), kind_name(k), r.level,
                                      r.seed, r.error.c_str());
         }
       // The largest level before the first one with a wrong seed (among covered seeds only: `covered`).
@@ -337,7 +343,7 @@ int main(int argc, char** argv) {
           correct_below_determined += r.determined;
         }
       std::sort(secs.begin(), secs.end());
-      std::printf("%-26s %-9s break %-6s %5.2f s/run |", kPairs[i].name.c_str(), kind_name(k),
+      std::printf("%-26s %-9s break %-6s %5.2f s/run |", pairs[i].name.c_str(), kind_name(k),
                   broken == 0 ? "none" : level_label(k, l[broken - 1]).c_str(), secs[secs.size() / 2]);
       for (size_t li = 0; li < l.size(); ++li)
         std::printf(" %s %d(%d)", level_label(k, l[li]).c_str(), ok[li], det[li]);
@@ -359,7 +365,7 @@ int main(int argc, char** argv) {
     out << "pair,kind,level,seed,correct,determined,ratio,margin,evidence,spread,min_agreement,max_fit,uninformative,smoothness,"
            "inlier_share,covered,max_angle,max_deviation,seconds,error\n";
     for (const Run& r : runs)
-      out << '"' << kPairs[r.pair].name << "\"," << kind_name(r.kind) << ','
+      out << '"' << pairs[r.pair].name << "\"," << kind_name(r.kind) << ','
           << levels(r.kind, args.quick)[r.level] << ',' << r.seed << ',' << r.correct << ',' << r.determined << ','
           << r.ratio << ',' << r.margin << ',' << r.evidence << ',' << r.spread << ',' << r.min_agreement << ',' << r.max_fit << ',' << r.uninformative << ','
           << r.smoothness << ',' << r.inlier_share << ',' << r.covered << ',' << r.max_angle << ',' << r.max_deviation << ',' << r.seconds << ",\"" << r.error << "\"\n";

@@ -44,6 +44,9 @@ struct LoopSearchOptions {
   std::size_t max_states = 20'000'000;
   /// When set, the searches add their work counters here.
   LoopSearchStats* stats = nullptr;
+  /// When set (|E| finite values >= 0), the length of edge e is (*edge_lengths)[e] instead of its Euclidean
+  /// length: shortest loops and paths for a cost per edge (e.g. a data-coherence weight).
+  const std::vector<double>* edge_lengths = nullptr;
 };
 
 /// The integer data the searches use: Poincaré duals of the basis loops and the intersection form.

@@ -75,3 +75,24 @@ def test_modulus_weights_never_make_the_concentrated_twist_confidently_wrong(exa
     assert any("without modulus weights" in w for w in weighted.confidence["warnings"])
     with pytest.raises(ValueError, match="modulus_weights"):
         homap.infer(*mesh_args(example), samples=samples, modulus_weights="yes")
+
+
+
+def test_a_twist_lost_in_the_noise_is_never_reported_determined(example):
+    # At 6 % noise the samples inside the example's narrow twist band cancel out and the fit answers the untwisted
+    # map, its twist coordinate shrunk to about 0.3 (fit 0.31): that is a completion, not a determination
+    # (docs/confidence.md, "Calibration"). Seed 2 was reported determined with the fit threshold at 0.35.
+    truth = example["cli"]["homology_map"]
+    wrong = 0
+    for seed in (1, 2, 3):
+        samples = homap.degrade(*mesh_args(example), vtpm=example["vtpm"], noise=0.06, seed=seed)
+        r = homap.infer(*mesh_args(example), samples=samples)
+        if r.homology_map.tolist() != truth:
+            wrong += 1
+            assert not r.determined, seed
+            assert r.confidence["warnings"], seed
+    assert wrong >= 1  # the case this test is about still occurs
+    # The undegraded map shrinks the band's winding too (twist coordinate 0.73), but stays well inside the bound.
+    clean = homap.infer(*mesh_args(example), vtpm=example["vtpm"])
+    assert clean.determined
+    assert max(c["fit"] for c in clean.confidence["columns"]) < 0.2

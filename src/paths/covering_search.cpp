@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <bit>
+#include <cmath>
 #include <queue>
 #include <unordered_map>
 
@@ -10,7 +11,7 @@
 
 namespace homap::detail {
 
-SurfaceGraph::SurfaceGraph(const Surface& s) {
+SurfaceGraph::SurfaceGraph(const Surface& s, const std::vector<double>* lengths) {
   const Index n = s.num_vertices();
   out_offset.assign(n + 1, 0);
   for (Index h = 0; h < s.num_halfedges(); ++h) ++out_offset[s.tail(h) + 1];
@@ -18,6 +19,16 @@ SurfaceGraph::SurfaceGraph(const Surface& s) {
   out_halfedge.resize(s.num_halfedges());
   std::vector<Index> fill(out_offset.begin(), out_offset.end() - 1);
   for (Index h = 0; h < s.num_halfedges(); ++h) out_halfedge[fill[s.tail(h)]++] = h;
+  if (lengths) {
+    if (Index(lengths->size()) != s.num_edges())
+      throw InputError(fmt::format("edge lengths: {} values for {} edges", lengths->size(), s.num_edges()));
+    for (Index e = 0; e < s.num_edges(); ++e)
+      if (!std::isfinite((*lengths)[e]) || (*lengths)[e] < 0)
+        throw InputError(fmt::format("edge lengths: edge {} has length {} (must be finite and >= 0)", e,
+                                     (*lengths)[e]));
+    edge_length = *lengths;
+    return;
+  }
   edge_length.resize(s.num_edges());
   for (Index e = 0; e < s.num_edges(); ++e) edge_length[e] = s.edge_length(e);
 }

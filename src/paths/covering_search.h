@@ -12,7 +12,8 @@ namespace homap::detail {
 
 /// Outgoing halfedges of every vertex in CSR form and edge lengths, built once per surface.
 struct SurfaceGraph {
-  explicit SurfaceGraph(const Surface& s);
+  /// Euclidean edge lengths, or `lengths` when given (checked: |E| finite values >= 0).
+  explicit SurfaceGraph(const Surface& s, const std::vector<double>* lengths = nullptr);
   std::vector<Index> out_offset, out_halfedge;
   std::vector<double> edge_length;
 };

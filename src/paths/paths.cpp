@@ -128,7 +128,7 @@ Loop shortest_loop_in_class(const Surface& s, const HomologyBasis& basis, const 
   if (through != -1) check_vertex(s, through, what, "start");
   if (h.isZero()) return {};
   const Eigen::VectorXi target = cochains.periods_of_class(h);
-  const detail::SurfaceGraph graph(s);
+  const detail::SurfaceGraph graph(s, options.edge_lengths);
 
   std::vector<Index> starts;
   if (through >= 0) {
@@ -186,7 +186,7 @@ Path shortest_path_in_class(const Surface& s, const HomologyBasis& basis, Index 
   check_vertex(s, to, what, "target");
   const PeriodCochains cochains = period_cochains(s, basis);
   const Eigen::VectorXi target = cochains.periods_of_class(h);
-  const detail::SurfaceGraph graph(s);
+  const detail::SurfaceGraph graph(s, options.edge_lengths);
   auto found = detail::cover_search(
       s, graph, cochains,
       {.from = from,

@@ -220,6 +220,43 @@ TEST(ShortestLoop, ZeroClassIsEmptyAndBadInputIsRejected) {
   }
 }
 
+TEST(ShortestLoop, CustomEdgeLengthsAreWhatIsMinimized) {
+  const Surface s = test::grid_torus(kNu, kNv, kR, kr);
+  const HomologyBasis basis = winding_basis(s);
+  LoopSearchOptions o;
+  o.max_starts = 0;
+  // Unit lengths: the cheapest loop in class (p, q) has the fewest edges, kNu·|p| + kNv·|q| − min(...) along the
+  // grid's diagonals when p and q have the same sign, the plain sum otherwise.
+  std::vector<double> unit(size_t(s.num_edges()), 1.0);
+  o.edge_lengths = &unit;
+  EXPECT_EQ(shortest_loop_in_class(s, basis, vec({1, 0}), -1, o).size(), size_t(kNu));
+  EXPECT_EQ(shortest_loop_in_class(s, basis, vec({0, 1}), -1, o).size(), size_t(kNv));
+  EXPECT_EQ(shortest_loop_in_class(s, basis, vec({1, 1}), -1, o).size(), size_t(kNu));
+  EXPECT_EQ(shortest_loop_in_class(s, basis, vec({1, -1}), -1, o).size(), size_t(kNu + kNv));
+  // Edges within the meridian circle i = 5 cost a tenth: the cheapest meridian runs there.
+  std::vector<double> cheap_band(size_t(s.num_edges()));
+  for (Index e = 0; e < s.num_edges(); ++e) {
+    const bool in_band = s.E()(e, 0) / kNv == 5 && s.E()(e, 1) / kNv == 5;
+    cheap_band[size_t(e)] = s.edge_length(e) * (in_band ? 0.1 : 1.0);
+  }
+  o.edge_lengths = &cheap_band;
+  const Loop meridian = shortest_loop_in_class(s, basis, vec({0, 1}), -1, o);
+  ASSERT_EQ(meridian.size(), size_t(kNv));
+  for (Index h : meridian) EXPECT_EQ(s.tail(h) / kNv, 5);
+  EXPECT_EQ(windings(s, meridian), std::make_pair(0, 1));
+  // Paths use the same lengths (and their A* bounds stay consistent with them).
+  const Path path = shortest_path_in_class(s, basis, vid(5, 0), vid(5, 4), vec({0, 0}), o);
+  double cost = 0;
+  for (Index h : path) cost += cheap_band[size_t(s.edge(h))];
+  EXPECT_NEAR(cost, 0.1 * 4 * 2 * kr * std::sin(M_PI / kNv), 1e-9);
+  // Wrong size, negative or non-finite lengths are refused.
+  for (std::vector<double> bad : {std::vector<double>(3, 1.0), std::vector<double>(size_t(s.num_edges()), -1.0),
+                                  std::vector<double>(size_t(s.num_edges()), std::nan(""))}) {
+    o.edge_lengths = &bad;
+    EXPECT_THROW(shortest_loop_in_class(s, basis, vec({1, 0}), -1, o), InputError);
+  }
+}
+
 TEST(ShortestPath, RelativeClassesMatchUnrolledGrid) {
   const Surface s = test::grid_torus(kNu, kNv, kR, kr);
   const HomologyBasis basis = winding_basis(s);
