@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "result_bases.h"
 #include "homap/error.h"
 #include "homap/io.h"
 #include "homap/paths.h"
@@ -24,35 +25,14 @@ std::string format_vector(const Eigen::VectorXi& h) {
   return out + "]";
 }
 
-/// A basis stored in result.json (read_result checked vertex range and adjacency): |det Ω| = 1.
-HomologyBasis basis_from_result(const Surface& s, const std::vector<std::vector<Index>>& loops,
-                                const std::string& path, const char* name) {
-  try {
-    return basis_from_vertex_loops(s, loops);
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: \"{}\" does not fit {} (wrong mesh?): {}", path, name, s.source(), e.what()));
-  }
-}
-
 int run(const TransferArgs& args) {
   check_output_path(args.output, {args.result, args.mesh_a, args.mesh_b, args.loops});
-  const nlohmann::json doc = read_json_file(args.result);
   const Surface a = read_surface(args.mesh_a);
   const Surface b = read_surface(args.mesh_b);
-  if (a.genus() != b.genus())
-    throw InputError(fmt::format("genus mismatch: A ({}) has genus {}, B ({}) has genus {}", args.mesh_a, a.genus(),
-                                 args.mesh_b, b.genus()));
-  const StoredResult result = parse_result(doc, args.result, a, b);
-  const MatrixXi& m = result.homology_map;
-  const HomologyBasis basis_a = basis_from_result(a, result.basis_a, args.result, "basis_a");
-  const HomologyBasis basis_b = basis_from_result(b, result.basis_b, args.result, "basis_b");
-  // A reversing map carries Ω_A to −Ω_A (docs/orientation.md).
-  const std::string orientation = to_string(result.orientation);
-  const int sign = result.orientation == Orientation::Reversing ? -1 : 1;
-  if (m.transpose() * basis_b.intersection_form * m != sign * basis_a.intersection_form)
-    throw InputError(fmt::format("{}: \"homology_map\" M does not satisfy Mᵀ Ω_B M = {}Ω_A for the stored bases "
-                                 "(orientation {})",
-                                 args.result, sign < 0 ? "−" : "", orientation));
+  const ResultBases stored = read_result_bases(args.result, a, b);
+  const MatrixXi& m = stored.result.homology_map;
+  const HomologyBasis& basis_a = stored.basis_a;
+  const HomologyBasis& basis_b = stored.basis_b;
 
   std::vector<Loop> loops_on_a;
   if (args.loops.empty()) {

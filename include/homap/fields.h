@@ -144,3 +144,33 @@ DirectionFieldTransfer transfer_direction_field(const Surface& a, const Homology
                                                 const std::vector<Index>& vertex_image);
 
 }  // namespace homap
+
+namespace homap {
+
+// ---- Field files (docs/fields.md "File formats") ----------------------------------------------------------
+
+/// A 1-form file: either |E| lines of one value in homap's edge order (Surface::E()), or lines `i j value`, the
+/// value on the edge from vertex i to vertex j (every edge exactly once, either direction). '#' comments.
+Eigen::VectorXd read_edge_form(const std::string& path, const Surface& s);
+/// Writes `i j value` lines (i < j, homap's edge order), atomically.
+void write_edge_form(const std::string& path, const Surface& s, const Eigen::VectorXd& form);
+
+/// A per-face field file: |F| lines, each one angle (radians, in the face frames) or three vector components.
+struct FaceFieldFile {
+  int columns = 0;        ///< 1 or 3
+  Eigen::MatrixXd values; ///< |F| x columns
+};
+FaceFieldFile read_face_field(const std::string& path, const Surface& s);
+/// Writes |F| lines of `x y z` (or one value per line for a single column), atomically; `header` lines are
+/// written as '#' comments.
+void write_face_rows(const std::string& path, const Eigen::MatrixXd& rows, const std::string& header);
+/// ASCII PLY of the mesh with per-face properties vx vy vz (the field) and, when `vertex_index` is not empty,
+/// a per-vertex int property `index` (singularity index numerators, units of 1/n). Atomic.
+void write_face_field_ply(const std::string& path, const Surface& s, const MatrixX3d& vectors,
+                          const Eigen::VectorXi& vertex_index = {});
+
+/// For each point on B (face -1: none), the nearest corner of its face (Euclidean); -1 for no point.
+std::vector<Index> nearest_corners(const Surface& b, const std::vector<Index>& face,
+                                   const std::vector<Eigen::Vector2d>& uv);
+
+}  // namespace homap

@@ -17,12 +17,14 @@ import numpy as _np
 from . import _homap
 from . import _validate as _v
 from ._result import Result
+from . import _fields
+from ._fields import *  # noqa: F401,F403  (fields and classes, Sec. 6.3: docs/fields.md)
 
 __all__ = [
     "Result", "read_mesh", "write_mesh", "generate", "homology_basis", "harmonic_basis", "homology_coordinates",
     "shortest_loop_in_class", "cotan_laplacian", "lumped_mass", "laplacian_eigenbasis", "infer", "degrade", "solve",
     "benchmark_instance",
-]
+] + _fields.__all__
 
 _FAMILIES = {"ring-chain": "ring-chain", "ring_chain": "ring-chain", "plate": "plate"}
 _MAP_KEYWORDS = ("vtpm", "v2v", "p2p_21", "landmarks", "samples", "fmap", "softmap", "project")

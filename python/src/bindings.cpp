@@ -31,6 +31,8 @@
 namespace py = pybind11;
 using namespace homap;
 
+void bind_fields(py::module_& m);  // bindings_fields.cpp
+
 namespace {
 
 using VectorXi = Eigen::Matrix<Index, Eigen::Dynamic, 1>;
@@ -380,4 +382,6 @@ PYBIND11_MODULE(_homap, m) {
         return out;
       },
       py::arg("genus"), py::arg("sigma"), py::arg("index"));
+
+  bind_fields(m);
 }
