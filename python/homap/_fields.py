@@ -45,10 +45,10 @@ def _result_bases(result, a, b):
     for key in ("basis_a", "basis_b", "homology_map"):
         if not hasattr(result, key):
             raise ValueError(f"result: expected a homap Result (from infer or Result.from_json), missing {key!r}")
-    basis_a = _loops(a, result.basis_a, "result.basis_a")
-    basis_b = _loops(b, result.basis_b, "result.basis_b")
     if a.genus != b.genus:
         raise ValueError(f"genus mismatch: A has genus {a.genus}, B has genus {b.genus}")
+    basis_a = _loops(a, result.basis_a, "result.basis_a")
+    basis_b = _loops(b, result.basis_b, "result.basis_b")
     M = _homology_map(result, len(basis_a))
     if len(basis_a) != 2 * a.genus or len(basis_b) != 2 * b.genus:
         raise ValueError(f"result: bases of {len(basis_a)} and {len(basis_b)} loops do not fit genus {a.genus}")
