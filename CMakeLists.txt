@@ -66,7 +66,7 @@ homap_stage(maps      DEPS homap_harmonic homap_operators PRIVATE_DEPS homap_io 
 homap_stage(degrade   DEPS homap_maps)                                     # sampling, outliers, geodesic noise (Fig. 12)
 homap_stage(infer     DEPS homap_maps homap_matching homap_io nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
 homap_stage(result_format DEPS homap_infer nlohmann_json::nlohmann_json PRIVATE_DEPS homap_io fmt::fmt) # result.json, solve files
-homap_stage(fields    DEPS homap_harmonic homap_paths)                    # harmonic and direction fields transferred by M̄ (Sec. 6.3)
+homap_stage(fields    DEPS homap_harmonic homap_paths homap_io PRIVATE_DEPS fmt::fmt)                  # harmonic and direction fields transferred by M̄ (Sec. 6.3)
 homap_stage(report    DEPS homap_result_format homap_paths homap_io nlohmann_json::nlohmann_json) # HTML report, exports
 include(report/viewer/viewer.cmake)                                         # three.js viewer bundled into homap_report
 
