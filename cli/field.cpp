@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "options.h"
 #include "homap/error.h"
 #include "homap/fields.h"
 #include "homap/io.h"
@@ -86,14 +87,17 @@ int run(const FieldArgs& args) {
                      "singularities are carried through it)");
   const std::vector<std::string> inputs{args.result, args.mesh_a, args.mesh_b, args.form, args.face_vectors,
                                         args.direction_field, args.vtpm, args.v2v};
-  std::filesystem::create_directories(args.out);
-  const auto file = [&](const std::string& name) { return (std::filesystem::path(args.out) / name).string(); };
-  for (const char* name : {"field.json", "harmonic_a.ply", "harmonic_b.ply", "direction_a.ply", "direction_b.ply"})
-    check_output_path(file(name), inputs);
-
   const Surface a = read_surface(args.mesh_a);
   const Surface b = read_surface(args.mesh_b);
   const ResultBases stored = read_result_bases(args.result, a, b);
+  // The output directory is created once the inputs are known to be usable, and checked before the work.
+  std::error_code error;
+  std::filesystem::create_directories(args.out, error);
+  if (error || !std::filesystem::is_directory(args.out))
+    throw InputError(fmt::format("cannot write {}: {}", args.out, error ? error.message() : "not a directory"));
+  const auto file = [&](const std::string& name) { return (std::filesystem::path(args.out) / name).string(); };
+  for (const char* name : {"field.json", "harmonic_a.ply", "harmonic_b.ply", "direction_a.ply", "direction_b.ply"})
+    check_output_path(file(name), inputs);
   const MatrixXi& m = stored.result.homology_map;
   const Index k = m.rows();
   nlohmann::json summary = {{"format", "homap-field"}, {"version", 1}, {"result", args.result},
@@ -202,7 +206,7 @@ const Registration registration{Command{
       sub.add_option("--coefficients", args->coefficients, "coefficients on A's harmonic basis, e.g. \"1 0 0 0\"");
       sub.add_option("--closedness-tolerance", args->closedness_tolerance,
                      "largest max_f |d1 α| / max_e |α| accepted for --form")
-          ->check(CLI::PositiveNumber);
+          ->check(finite_in(0, 1, true));
       sub.add_option("--direction-field", args->direction_field,
                      "n-direction field on A: one angle (radians, face frame) or `x y z` per face");
       sub.add_option("--n", args->n, "symmetry of the direction field: 1, 2 or 4");

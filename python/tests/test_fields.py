@@ -304,6 +304,14 @@ def test_cli_field(example, example_result, tmp_path):
     assert p.returncode == 2 and "expected 2g = 4" in p.stderr
     p = run_cli("field", res, d / "B.obj", d / "A.obj", "--coefficients", "1 0 0 0", "--out", bad)
     assert p.returncode == 2
+    np.savetxt(angles, on_a["angles"])
+    p = run_cli("field", res, d / "A.obj", d / "B.obj", "--face-vectors", angles, "--out", bad)
+    assert p.returncode == 2 and "needs three components per face" in p.stderr
+    p = run_cli("field", res, d / "A.obj", d / "B.obj", "--coefficients", "1 0 0 0", "--out", form)
+    assert p.returncode == 2 and f"cannot write {form}" in p.stderr
+    p = run_cli("field", res, d / "A.obj", d / "B.obj", "--coefficients", "1 0 0 0", "--closedness-tolerance",
+                "nan", "--out", bad)
+    assert p.returncode == 2
     assert not (bad / "field.json").exists()
 
 
