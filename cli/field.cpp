@@ -15,13 +15,14 @@
 #include "homap/io.h"
 #include "homap/maps.h"
 #include "homap/paths.h"
+#include "homap/report.h"
 #include "result_bases.h"
 
 namespace homap::cli {
 namespace {
 
 struct FieldArgs {
-  std::string result, mesh_a, mesh_b, form, face_vectors, coefficients, direction_field, vtpm, v2v, out;
+  std::string result, mesh_a, mesh_b, form, face_vectors, coefficients, direction_field, vtpm, v2v, out, report;
   int n = 1;
   bool check = false;
   double closedness_tolerance = HarmonicClassOptions{}.closedness_tolerance;
@@ -98,6 +99,11 @@ int run(const FieldArgs& args) {
   const auto file = [&](const std::string& name) { return (std::filesystem::path(args.out) / name).string(); };
   for (const char* name : {"field.json", "harmonic_a.ply", "harmonic_b.ply", "direction_a.ply", "direction_b.ply"})
     check_output_path(file(name), inputs);
+  if (!args.report.empty()) check_output_path(args.report, inputs);
+  // The report: A and B with the harmonic field's potential (isolines are orthogonal to the field), the cones
+  // as paired points, and the image loops of --check (docs/fields.md "Report").
+  ReportInputs report = stored_result_report(stored.result, a, b, false);
+  report.title = fmt::format("homap field: {} -> {}", args.mesh_a, args.mesh_b);
   const MatrixXi& m = stored.result.homology_map;
   const Index k = m.rows();
   nlohmann::json summary = {{"format", "homap-field"}, {"version", 1}, {"result", args.result},
@@ -129,6 +135,8 @@ int run(const FieldArgs& args) {
     }
     const HarmonicField on_a = harmonic_field(a, ha, x);
     const HarmonicField on_b = transfer_harmonic_field(b, hb, m, x);
+    report.potentials_a = integrate_potentials(a, on_a.form, 0);
+    report.potentials_b = integrate_potentials(b, on_b.form, 0);
     nlohmann::json h = {{"input", source}, {"coefficients_a", as_list(x)}, {"coefficients_b", as_list(on_b.coefficients)}};
     if (args.check) {  // periods along shortest loops in the image classes M e_i
       nlohmann::json checks = nlohmann::json::array();
@@ -136,6 +144,7 @@ int run(const FieldArgs& args) {
       for (Index i = 0; i < k; ++i) {
         const Eigen::VectorXi image = m.col(i);
         const Loop loop = shortest_loop_in_class(b, stored.basis_b, image);
+        report.image_cycles_b.push_back(loop.empty() ? std::vector<Index>{} : loop_vertices(b, loop));
         const double on_image = integrate_along(b, on_b.form, loop)[0];
         worst = std::max(worst, std::abs(on_image - x[i]));
         checks.push_back({{"loop_a", i}, {"period_a", x[i]}, {"period_on_image", on_image}});
@@ -161,8 +170,13 @@ int run(const FieldArgs& args) {
     const FaceFieldFile f = read_face_field(args.direction_field, a);
     Eigen::VectorXd angles = f.columns == 1 ? Eigen::VectorXd(f.values.col(0))
                                             : angles_of_face_vectors(a, MatrixX3d(f.values), args.direction_field);
-    const DirectionFieldTransfer r = transfer_direction_field(a, stored.basis_a, b, stored.basis_b, m, angles, args.n,
-                                                              vertex_images(args, a, b));
+    const std::vector<Index> images = vertex_images(args, a, b);
+    const DirectionFieldTransfer r =
+        transfer_direction_field(a, stored.basis_a, b, stored.basis_b, m, angles, args.n, images);
+    for (const Index v : r.on_a.singularities()) {
+      report.samples_a.push_back(a.position(v));
+      report.samples_b.push_back(b.position(images[size_t(v)]));
+    }
     if (!r.on_b.unrealized.empty() || !r.on_b.turning_realized)
       throw NumericalError(fmt::format(
           "the field designed on B does not show the prescribed {} ({} vertices differ, first {}): the connection "
@@ -188,6 +202,12 @@ int run(const FieldArgs& args) {
                                r.on_b.analysis.dirichlet_energy);
   }
   write_atomically(file("field.json"), [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
+  if (!args.report.empty()) {
+    bool complete = report.image_cycles_b.size() == size_t(k);
+    for (const auto& loop : report.image_cycles_b) complete = complete && !loop.empty();
+    if (!complete) report.image_cycles_b.clear();  // B's own basis, dashed
+    write_report_html(args.report, report);
+  }
   batch.commit();
   if (Log::level > 0) std::cerr << fmt::format("wrote {}\n", args.out);
   return 0;
@@ -214,6 +234,8 @@ const Registration registration{Command{
       sub.add_option("--v2v", args->v2v, "input map A -> B (one vertex of B per line) that carries the singularities");
       sub.add_flag("--check", args->check, "verify periods along shortest loops in the image classes on B");
       sub.add_option("--out", args->out, "output directory")->required();
+      sub.add_option("--report", args->report,
+                     "also write an HTML report: the harmonic potential on A and B, cones as paired points");
       return [args] { return run(*args); };
     }}};
 

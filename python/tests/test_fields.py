@@ -262,9 +262,15 @@ def test_cli_field(example, example_result, tmp_path):
     angles = tmp_path / "angles.txt"
     np.savetxt(angles, on_a["angles"])
     out = tmp_path / "out"
+    report = tmp_path / "report.html"
     p = run_cli("field", res, d / "A.obj", d / "B.obj", "--form", form, "--direction-field", angles, "--n", 4,
-                "--vtpm", example["vtpm"], "--check", "--out", out, "-q")
+                "--vtpm", example["vtpm"], "--check", "--out", out, "--report", report, "-q")
     assert p.returncode == 0, p.stderr
+    html = report.read_text()
+    meta = json.loads(html.split('id="homap-meta">', 1)[1].split("</script>", 1)[0].replace("<\\/", "</"))
+    assert meta["a"]["potential_count"] == 1 and meta["b"]["potential_count"] == 1  # the harmonic potential
+    assert meta["a"]["samples"]["count"] == meta["b"]["samples"]["count"] == 3 * len(cones)  # cones, paired
+    assert len(meta["image_cycles_b"]) == 4
     summary = json.loads((out / "field.json").read_text())
     np.testing.assert_allclose(summary["harmonic"]["coefficients_a"], x, atol=1e-9)
     np.testing.assert_allclose(summary["harmonic"]["coefficients_b"], homap.cohomology_map(r) @ x, atol=1e-9)
