@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include <iostream>
-#include <sstream>
 
 #include "command.h"
 #include "homap/error.h"
@@ -13,43 +12,11 @@
 #include "homap/io.h"
 #include "homap/paths.h"
 #include "homap/result_format.h"
+#include "number_list.h"
 #include "result_bases.h"
 
 namespace homap::cli {
 namespace {
-
-/// Whitespace- or comma-separated numbers of an option value, `expected` of them.
-Eigen::VectorXd parse_numbers(const std::string& text, Index expected, const std::string& option) {
-  std::string cleaned = text;
-  for (char& c : cleaned)
-    if (c == ',' || c == '[' || c == ']') c = ' ';
-  std::istringstream in(cleaned);
-  std::vector<double> values;
-  std::string token;
-  while (in >> token) {
-    size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != token.size() || !std::isfinite(x))
-      throw InputError(fmt::format("{} \"{}\": \"{}\" is not a finite number", option, text, token));
-    values.push_back(x);
-  }
-  if (Index(values.size()) != expected)
-    throw InputError(fmt::format("{} \"{}\": {} numbers, expected 2g = {}", option, text, values.size(), expected));
-  return Eigen::Map<Eigen::VectorXd>(values.data(), Index(values.size()));
-}
-
-Eigen::VectorXi parse_integers(const std::string& text, Index expected, const std::string& option) {
-  const Eigen::VectorXd x = parse_numbers(text, expected, option);
-  for (Index i = 0; i < x.size(); ++i)
-    if (x[i] != std::round(x[i]) || std::abs(x[i]) > 1e9)
-      throw InputError(fmt::format("{} \"{}\": entry {} ({}) is not an integer", option, text, i, x[i]));
-  return x.cast<int>();
-}
 
 template <class Vector>
 std::string format_vector(const Vector& h) {
@@ -76,16 +43,16 @@ int run_classes(const ClassesArgs& args) {
   for (Index i = 0; i < n; ++i) text += " " + format_vector(Eigen::VectorXi(mbar.row(i)));
   text += "\n";
   for (const auto& c : args.classes) {
-    const Eigen::VectorXi h = parse_integers(c, n, "--class");
+    const Eigen::VectorXi h = parse_integer_list(c, n, "--class");
     text += fmt::format("class {} on A -> {} on B\n", format_vector(h), format_vector(Eigen::VectorXi(m * h)));
   }
   for (const auto& c : args.cohomology) {
-    const Eigen::VectorXd x = parse_numbers(c, n, "--cohomology");
+    const Eigen::VectorXd x = parse_number_list(c, n, "--cohomology");
     text += fmt::format("cohomology {} on A -> {} on B\n", format_vector(x),
                         format_vector(Eigen::VectorXd(transfer_cohomology_coefficients(m, x))));
   }
   for (const auto& c : args.turning) {
-    const Eigen::VectorXi t = parse_integers(c, n, "--turning");
+    const Eigen::VectorXi t = parse_integer_list(c, n, "--turning");
     text += fmt::format("turning {} on A -> {} on B\n", format_vector(t), format_vector(Eigen::VectorXi(mbar * t)));
   }
   if (args.output.empty())
@@ -124,7 +91,7 @@ int run_shortest(const ShortestArgs& args) {
   for (const Index v : {args.from, args.to, args.through})
     if (v >= s.num_vertices())
       throw InputError(fmt::format("vertex {} is out of range: {} has {} vertices", v, args.mesh, s.num_vertices()));
-  const Eigen::VectorXi h = parse_integers(args.h, Index(basis.loops.size()), "--class");
+  const Eigen::VectorXi h = parse_integer_list(args.h, Index(basis.loops.size()), "--class");
   LoopSearchOptions options;
   options.max_starts = args.max_starts;
   const bool path = args.from >= 0;

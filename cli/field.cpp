@@ -16,6 +16,7 @@
 #include "homap/maps.h"
 #include "homap/paths.h"
 #include "homap/report.h"
+#include "number_list.h"
 #include "result_bases.h"
 
 namespace homap::cli {
@@ -30,30 +31,6 @@ struct FieldArgs {
 
 std::vector<double> as_list(const Eigen::VectorXd& x) { return {x.data(), x.data() + x.size()}; }
 std::vector<int> as_list(const Eigen::VectorXi& x) { return {x.data(), x.data() + x.size()}; }
-
-Eigen::VectorXd parse_coefficients(const std::string& text, Index expected) {
-  std::string cleaned = text;
-  for (char& c : cleaned)
-    if (c == ',' || c == '[' || c == ']') c = ' ';
-  std::istringstream in(cleaned);
-  std::vector<double> values;
-  std::string token;
-  while (in >> token) {
-    size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != token.size() || !std::isfinite(x))
-      throw InputError(fmt::format("--coefficients \"{}\": \"{}\" is not a finite number", text, token));
-    values.push_back(x);
-  }
-  if (Index(values.size()) != expected)
-    throw InputError(fmt::format("--coefficients \"{}\": {} numbers, expected 2g = {}", text, values.size(), expected));
-  return Eigen::Map<Eigen::VectorXd>(values.data(), expected);
-}
 
 // Where the singular vertices of A go: the nearest corner of each vertex's image point.
 std::vector<Index> vertex_images(const FieldArgs& args, const Surface& a, const Surface& b) {
@@ -130,7 +107,7 @@ int run(const FieldArgs& args) {
       x = harmonic_coefficients_of_face_vectors(a, ha, MatrixX3d(f.values));
       source = "per-face vectors (L2 projection)";
     } else {
-      x = parse_coefficients(args.coefficients, k);
+      x = parse_number_list(args.coefficients, k, "--coefficients");
       source = "coefficients";
     }
     const HarmonicField on_a = harmonic_field(a, ha, x);
