@@ -208,6 +208,34 @@ def test_direction_field_bad_input(example, example_result, genus2):
         homap.transfer_direction_field(VA, FA, VB, FB, r, 1, angles=np.zeros(len(FA)))
     with pytest.raises(ValueError, match=r"v2v: expected shape"):
         homap.transfer_direction_field(VA, FA, VB, FB, r, 1, angles=np.zeros(len(FA)), v2v=[0, 1])
+    reversing = homap.Result({**r.to_dict(), "orientation": "reversing"})
+    with pytest.raises(ValueError, match="reverses orientation"):
+        homap.transfer_direction_field(VA, FA, VB, FB, reversing, 1, angles=np.zeros(len(FA)), v2v=np.zeros(len(VA), int))
+
+
+def test_cli_field_with_v2v(example, example_result, tmp_path):
+    d, r = example["dir"], example_result
+    res = tmp_path / "r.json"
+    res.write_text(json.dumps(example["cli"]))
+    VA, FA, VB = example["VA"], example["FA"], example["VB"]
+    # A v2v map: every vertex of A to the nearest vertex of B (the example's meshes overlap in space).
+    image = np.array([int(np.argmin(np.linalg.norm(VB - p, axis=1))) for p in VA])
+    v2v = tmp_path / "map.v2v"
+    v2v.write_text("\n".join(map(str, image)) + "\n")
+    cones = {int(v): -1 for v in np.linspace(30, len(VA) - 30, 8).astype(int)}
+    field = homap.design_direction_field(VA, FA, r.basis_a, 4, cones, [0, 0, 1, 0])
+    vectors = tmp_path / "vectors.txt"
+    np.savetxt(vectors, field["vectors"])
+    p = run_cli("field", res, d / "A.obj", d / "B.obj", "--direction-field", vectors, "--n", 4, "--v2v", v2v,
+                "--out", tmp_path / "out", "-q")
+    assert p.returncode == 0, p.stderr
+    summary = json.loads((tmp_path / "out" / "field.json").read_text())
+    on_b = {c["vertex"]: c["index"] for c in summary["direction"]["on_b"]["singularities"]}
+    expected = {}
+    for v in cones:
+        expected[int(image[v])] = expected.get(int(image[v]), 0) - 1
+    assert on_b == expected
+    assert summary["direction"]["on_b"]["turning_numbers"] == (homap.cohomology_map(r) @ [0, 0, 1, 0]).tolist()
 
 
 # ---- CLI ------------------------------------------------------------------------------------------------------

@@ -168,6 +168,29 @@ TEST(DirectionField, TransferCarriesConesAndTurningNumbersByTheCohomologyMap) {
   EXPECT_NE(cohomology_map(twist) * t, t);  // the twist changes them
 }
 
+TEST(DirectionField, AnalysisDoesNotDependOnTheFaceFrames) {
+  // Rotating every face's corner order changes every frame (e1 is the first edge); the field's vectors, its
+  // indices and turning numbers stay.
+  const Surface s = generate_surface({2, 1500, SurfaceFamily::RingChain});
+  const HomologyBasis basis = tree_cotree_basis(s);
+  Eigen::VectorXi index = Eigen::VectorXi::Zero(s.num_vertices());
+  for (Index v : {10, 400, 800, 1200}) index[v] = -1;  // four −1/2 cones of a line field
+  Eigen::VectorXi t(4);
+  t << 0, 1, -1, 2;
+  const DirectionField field = design_direction_field(s, basis, 2, index, t);
+  const MatrixX3d vectors = face_vectors_of_angles(s, field.angles);
+  MatrixX3i rotated(s.num_faces(), 3);
+  for (Index f = 0; f < s.num_faces(); ++f) rotated.row(f) << s.F()(f, 1), s.F()(f, 2), s.F()(f, 0);
+  const Surface r(s.V(), rotated, "rotated");
+  std::vector<std::vector<Index>> loops;
+  for (const Loop& loop : basis.loops) loops.push_back(loop_vertices(s, loop));
+  const HomologyBasis same = basis_from_vertex_loops(r, loops);
+  const DirectionFieldAnalysis a = analyze_direction_field(r, same, angles_of_face_vectors(r, vectors, "v"), 2);
+  EXPECT_EQ(a.vertex_index, index);
+  EXPECT_EQ(a.turning_numbers, t);
+  EXPECT_NEAR(a.dirichlet_energy, field.analysis.dirichlet_energy, 1e-9 * field.analysis.dirichlet_energy);
+}
+
 TEST(DirectionField, BadInput) {
   const Surface s = test::grid_torus();
   const HomologyBasis basis = tree_cotree_basis(s);
