@@ -208,6 +208,11 @@ def test_direction_field_bad_input(example, example_result, genus2):
         homap.transfer_direction_field(VA, FA, VB, FB, r, 1, angles=np.zeros(len(FA)))
     with pytest.raises(ValueError, match=r"v2v: expected shape"):
         homap.transfer_direction_field(VA, FA, VB, FB, r, 1, angles=np.zeros(len(FA)), v2v=[0, 1])
+    # Cones of A that land on one vertex of B add up, beyond what that vertex can carry: refused, naming it.
+    cones = {int(v): -1 for v in np.linspace(30, len(VA) - 30, 8).astype(int)}
+    field = homap.design_direction_field(VA, FA, r.basis_a, 4, cones, [0, 0, 0, 0])
+    with pytest.raises(ValueError, match=r"vertex 0 \(degree \d+\) cannot carry index -8/4"):
+        homap.transfer_direction_field(VA, FA, VB, FB, r, 4, angles=field["angles"], v2v=np.zeros(len(VA), int))
     reversing = homap.Result({**r.to_dict(), "orientation": "reversing"})
     with pytest.raises(ValueError, match="reverses orientation"):
         homap.transfer_direction_field(VA, FA, VB, FB, reversing, 1, angles=np.zeros(len(FA)), v2v=np.zeros(len(VA), int))
