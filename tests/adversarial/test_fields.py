@@ -35,8 +35,15 @@ def test_full_disk_writes_no_field_file(meshes, work):
     # field.json is small, the PLY files are not: either all of them or none.
     err = expect(field(meshes, r, "--coefficients", "1 0", "--out", "out"), work, 2, "disk full",
                  file_size=20_000)
-    assert not os.path.exists(work / "out" / "field.json"), err
-    assert [f for f in os.listdir(work / "out")] == [], os.listdir(work / "out")
+    assert not os.path.exists(work / "out"), err  # nor the directory the failed run created
+
+
+def test_a_failed_run_keeps_an_existing_output_directory(meshes, work):
+    r = result(meshes, work)
+    (work / "out").mkdir()
+    (work / "out" / "mine.txt").write_text("kept\n")
+    expect(field(meshes, r, "--coefficients", "1 0", "--out", "out"), work, 2, "disk full", file_size=20_000)
+    assert sorted(os.listdir(work / "out")) == ["mine.txt"]
 
 
 def test_huge_and_junk_values(meshes, work):
