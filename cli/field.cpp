@@ -77,10 +77,13 @@ int run(const FieldArgs& args) {
   for (const char* name : {"field.json", "harmonic_a.ply", "harmonic_b.ply", "direction_a.ply", "direction_b.ply"})
     check_output_path(file(name), inputs);
   if (!args.report.empty()) check_output_path(args.report, inputs);
-  // The report: A and B with the harmonic field's potential (isolines are orthogonal to the field), the cones
-  // as paired points, and the image loops of --check (docs/fields.md "Report").
+  // The report: A and B with the fields as glyphs (cones marked), the harmonic field's potential (isolines are
+  // orthogonal to the field), the cones as paired points, and the image loops of --check (docs/fields.md "Report").
   ReportInputs report = stored_result_report(stored.result, a, b, false);
   report.title = fmt::format("homap field: {} -> {}", args.mesh_a, args.mesh_b);
+  report.samples_label = "cones: A’s cone and its carried vertex on B, same color";
+  report.potentials_note = "φ1: potential of the harmonic field on A and of the transferred field on B "
+                           "(integral of its 1-form from vertex 0, modulo 1); isolines run orthogonal to the field.";
   const MatrixXi& m = stored.result.homology_map;
   const Index k = m.rows();
   nlohmann::json summary = {{"format", "homap-field"}, {"version", 1}, {"result", args.result},
@@ -130,6 +133,7 @@ int run(const FieldArgs& args) {
       if (Log::level > 0) std::cerr << fmt::format("harmonic: periods along image loops match to {:.3g}\n", worst);
     }
     summary["harmonic"] = h;
+    report.fields.push_back({"harmonic field", 1, on_a.vectors, on_b.vectors, {}, {}});
     write_face_field_ply(file("harmonic_a.ply"), a, on_a.vectors);
     write_face_field_ply(file("harmonic_b.ply"), b, on_b.vectors);
     write_face_rows(file("harmonic_b_vectors.txt"), on_b.vectors, "harmonic field on " + args.mesh_b + ": x y z per face");
@@ -165,9 +169,11 @@ int run(const FieldArgs& args) {
                             {"on_b", analysis_json(r.on_b.analysis)},
                             {"turning_numbers_b_prescribed", as_list(r.turning_numbers_b)},
                             {"connection_residual", r.on_b.connection_residual}};
-    write_face_field_ply(file("direction_a.ply"), a, face_vectors_of_angles(a, angles), r.on_a.vertex_index);
-    write_face_field_ply(file("direction_b.ply"), b, face_vectors_of_angles(b, r.on_b.angles),
-                         r.on_b.analysis.vertex_index);
+    ReportField direction{fmt::format("{}-direction field", args.n), args.n, face_vectors_of_angles(a, angles),
+                          face_vectors_of_angles(b, r.on_b.angles), r.on_a.vertex_index, r.on_b.analysis.vertex_index};
+    write_face_field_ply(file("direction_a.ply"), a, direction.vectors_a, direction.index_a);
+    write_face_field_ply(file("direction_b.ply"), b, direction.vectors_b, direction.index_b);
+    report.fields.push_back(std::move(direction));
     write_face_rows(file("direction_b_angles.txt"), r.on_b.angles,
                     fmt::format("{}-direction field on {}: angle per face (radians) from e1 = unit(V[F1] - V[F0]) "
                                 "towards e2 = n x e1", args.n, args.mesh_b));
@@ -212,7 +218,7 @@ const Registration registration{Command{
       sub.add_flag("--check", args->check, "verify periods along shortest loops in the image classes on B");
       sub.add_option("--out", args->out, "output directory")->required();
       sub.add_option("--report", args->report,
-                     "also write an HTML report: the harmonic potential on A and B, cones as paired points");
+                     "also write an HTML report: the fields as arrows/lines/crosses on A and B, cones marked");
       return [args] { return run(*args); };
     }}};
 

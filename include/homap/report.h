@@ -17,6 +17,17 @@
 
 namespace homap {
 
+/// A per-face tangent field drawn as glyphs at face barycenters (docs/report.md "Fields"): arrows (n = 1),
+/// line segments (n = 2) or crosses (n = 4), with its singular vertices marked.
+struct ReportField {
+  std::string name;  ///< the panel's label, e.g. "harmonic field"
+  int n = 1;         ///< symmetry: 1, 2 or 4
+  /// Per face (|F| x 3) on A and on B: for n > 1 any one of the n directions. Empty: not drawn on that side.
+  MatrixX3d vectors_a, vectors_b;
+  /// Per vertex singularity index numerators (index = value / n; |V| values), empty: none marked on that side.
+  Eigen::VectorXi index_a, index_b;
+};
+
 /// Everything the report shows. Only `a`, `b` and `result` are required.
 struct ReportInputs {
   const Surface* a = nullptr;
@@ -34,11 +45,17 @@ struct ReportInputs {
   /// empty, B shows its own basis cycles (dashed) and the legend reads out f_*[a_j] = Σ_i M_ij [b_i].
   std::vector<std::vector<Index>> image_cycles_b;
   std::string title;  ///< default: "homap: <A source> -> <B source>"
+  /// Fields drawn on the surfaces, one panel toggle each (`homap field --report`).
+  std::vector<ReportField> fields;
+  /// The panel's words for the samples and the potentials when they are not an inference's map samples and
+  /// harmonic basis potentials (empty: those).
+  std::string samples_label, potentials_note;
 };
 
 /// Writes the report (one HTML file, no network needed to view it), atomically. Throws InputError when the
 /// result does not fit the meshes (missing or mistyped key, genus mismatch, loop vertex out of range or two
-/// consecutive loop vertices not adjacent, sample or potential sizes wrong, non-finite values).
+/// consecutive loop vertices not adjacent, sample, potential or field sizes wrong, non-finite values, a field
+/// without a name, with n not 1, 2 or 4 or on neither side).
 void write_report_html(const std::string& path, const ReportInputs& inputs);
 void write_report_html(std::ostream& out, const ReportInputs& inputs);
 

@@ -1,6 +1,7 @@
 """Fields and classes (Sec. 6.3, docs/fields.md): integration along loops, shortest paths in a class, class and
 cohomology transfer, harmonic and direction fields carried from A to B, through Python and the CLI; the Fig. 10
 situations on the reference pairs."""
+import base64
 import json
 
 import numpy as np
@@ -280,6 +281,19 @@ def test_cli_classes_and_shortest(example, tmp_path):
     assert p.returncode == 2 and "--from and --to go together" in p.stderr
 
 
+def _read_face_field_ply(path):
+    """The per-face vx vy vz and the per-vertex index (0 when absent) of an ASCII PLY of `homap field`."""
+    lines = path.read_text().splitlines()
+    end = lines.index("end_header")
+    nv = int(next(line for line in lines if line.startswith("element vertex")).split()[2])
+    nf = int(next(line for line in lines if line.startswith("element face")).split()[2])
+    has_index = "property int index" in lines[:end]
+    verts = [line.split() for line in lines[end + 1:end + 1 + nv]]
+    index = np.array([int(v[3]) if has_index else 0 for v in verts])
+    vectors = np.array([[float(x) for x in line.split()[-3:]] for line in lines[end + 1 + nv:end + 1 + nv + nf]])
+    return {"vectors": vectors, "index": index}
+
+
 def test_cli_field(example, example_result, tmp_path):
     d, r = example["dir"], example_result
     res = tmp_path / "r.json"
@@ -305,6 +319,30 @@ def test_cli_field(example, example_result, tmp_path):
     assert meta["a"]["samples"]["count"] == meta["b"]["samples"]["count"] == 3 * len(cones)  # cones, paired
     assert len(meta["image_cycles_b"]) == 4
     summary = json.loads((out / "field.json").read_text())
+    # The fields as blobs: the vectors written in the PLY files (as float32), the singular vertices with their index
+    assert [(f["name"], f["n"]) for f in meta["fields"]] == [("harmonic field", 1), ("4-direction field", 4)]
+
+    def blob(desc, dtype):
+        text = html.split(f'id="{desc["id"]}"', 1)[1].split(">", 1)[1].split("</script>", 1)[0]
+        values = np.frombuffer(base64.b64decode(text), dtype=dtype)
+        assert values.size == desc["count"]
+        return values
+
+    for j, name in enumerate(["harmonic", "direction"]):
+        for side, faces in (("a", FA), ("b", FB)):
+            ply = _read_face_field_ply(out / f"{name}_{side}.ply")
+            vectors = blob(meta["fields"][j][side]["vectors"], "<f4").reshape(-1, 3)
+            assert vectors.shape == (len(faces), 3)
+            np.testing.assert_allclose(vectors, ply["vectors"], rtol=1e-6, atol=1e-7)
+            if name == "direction":
+                pairs = blob(meta["fields"][j][side]["singularities"], "<i4").reshape(-1, 2)
+                singular = np.flatnonzero(ply["index"])
+                assert (pairs[:, 0] == singular).all() and (pairs[:, 1] == ply["index"][singular]).all()
+                key = "on_a" if side == "a" else "on_b"
+                assert len(pairs) == len(summary["direction"][key]["singularities"])
+            else:
+                assert meta["fields"][j][side]["singularities"] is None
+    assert "cone" in meta["labels"]["samples"] and "harmonic field" in meta["labels"]["potentials"]
     np.testing.assert_allclose(summary["harmonic"]["coefficients_a"], x, atol=1e-9)
     np.testing.assert_allclose(summary["harmonic"]["coefficients_b"], homap.cohomology_map(r) @ x, atol=1e-9)
     assert summary["harmonic"]["check"]["max_difference"] < 1e-8

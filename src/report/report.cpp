@@ -84,6 +84,28 @@ struct Blobs {
   }
 };
 
+void validate_field(const ReportField& field, size_t j, const Surface& a, const Surface& b) {
+  const std::string what = "report: field " + std::to_string(j) + (field.name.empty() ? "" : " (" + field.name + ")");
+  if (field.name.empty()) throw InputError(what + " has no name");
+  if (field.n != 1 && field.n != 2 && field.n != 4)
+    throw InputError(what + ": n = " + std::to_string(field.n) + ", expected 1 (vectors), 2 (lines) or 4 (crosses)");
+  if (field.vectors_a.rows() == 0 && field.vectors_b.rows() == 0) throw InputError(what + " has vectors on neither side");
+  for (const auto& [vectors, index, s, name] : {std::tuple{&field.vectors_a, &field.index_a, &a, "A"},
+                                                std::tuple{&field.vectors_b, &field.index_b, &b, "B"}}) {
+    if (vectors->rows() != 0 && vectors->rows() != s->num_faces())
+      throw InputError(what + " has " + std::to_string(vectors->rows()) + " vectors on " + name + " but " + s->source() +
+                       " has " + std::to_string(s->num_faces()) + " faces");
+    for (Index f = 0; f < vectors->rows(); ++f)
+      if (!vectors->row(f).allFinite())
+        throw InputError(what + ": the vector of face " + std::to_string(f) + " on " + name + " is not finite");
+    if (index->size() == 0) continue;
+    if (vectors->rows() == 0) throw InputError(what + " has singularities on " + name + " but no vectors there");
+    if (index->size() != s->num_vertices())
+      throw InputError(what + " has " + std::to_string(index->size()) + " vertex indices on " + name + " but " +
+                       s->source() + " has " + std::to_string(s->num_vertices()) + " vertices");
+  }
+}
+
 /// Checks that the result fits the meshes (result_format.h) and that the optional inputs fit too.
 void validate(const ReportInputs& in) {
   if (!in.a || !in.b) throw InputError("report: both surfaces A and B are required");
@@ -117,6 +139,7 @@ void validate(const ReportInputs& in) {
   if (in.potentials_a.size() && in.potentials_b.size() && in.potentials_a.cols() != in.potentials_b.cols())
     throw InputError("report: " + std::to_string(in.potentials_a.cols()) + " potentials on A but " +
                      std::to_string(in.potentials_b.cols()) + " on B (column j on A is carried to column j on B)");
+  for (size_t j = 0; j < in.fields.size(); ++j) validate_field(in.fields[j], j, *in.a, *in.b);
 }
 
 json surface_meta(const Surface& s, const std::vector<Eigen::Vector3d>& samples, const Eigen::MatrixXd& potentials,
@@ -150,6 +173,34 @@ json surface_meta(const Surface& s, const std::vector<Eigen::Vector3d>& samples,
     meta["potentials"] = blobs.add(std::move(values), "f32");
   }
   return meta;
+}
+
+/// One side of a field: its per-face vectors and its singular vertices as (vertex, index numerator) pairs.
+json field_side_meta(const MatrixX3d& vectors, const Eigen::VectorXi& index, Blobs& blobs) {
+  if (vectors.rows() == 0) return nullptr;
+  std::vector<float> values(size_t(vectors.rows()) * 3);
+  for (Index f = 0; f < vectors.rows(); ++f)
+    for (int c = 0; c < 3; ++c) values[3 * size_t(f) + c] = float(vectors(f, c));
+  std::vector<std::int32_t> singular;
+  for (Index v = 0; v < index.size(); ++v)
+    if (index[v] != 0) {
+      singular.push_back(std::int32_t(v));
+      singular.push_back(index[v]);
+    }
+  const size_t count = singular.size() / 2;
+  return {{"vectors", blobs.add(std::move(values), "f32")},
+          {"singularities", count ? blobs.add(std::move(singular), "i32") : json(nullptr)},
+          {"singularity_count", count}};
+}
+
+json fields_meta(const std::vector<ReportField>& fields, Blobs& blobs) {
+  json list = json::array();
+  for (const ReportField& f : fields)
+    list.push_back({{"name", f.name},
+                    {"n", f.n},
+                    {"a", field_side_meta(f.vectors_a, f.index_a, blobs)},
+                    {"b", field_side_meta(f.vectors_b, f.index_b, blobs)}});
+  return list;
 }
 
 /// JSON inside <script>: "</" must not appear literally (it could close the element); "<\/" is the same JSON.
@@ -198,7 +249,7 @@ void write_report_html(std::ostream& out, const ReportInputs& in) {
   if (!in.image_cycles_b.empty()) image_cycles = in.image_cycles_b;
   const std::string title =
       in.title.empty() ? "homap: " + file_name(in.a->source()) + " \u2192 " + file_name(in.b->source()) : in.title;
-  const json meta = {{"format", "homap-report-1"},
+  json meta = {{"format", "homap-report-1"},
                      {"title", title},
                      {"result_source", in.result_source},
                      {"result", in.result},
@@ -206,6 +257,10 @@ void write_report_html(std::ostream& out, const ReportInputs& in) {
                      {"a", surface_meta(*in.a, in.samples_a, in.potentials_a, blobs)},
                      {"b", surface_meta(*in.b, in.samples_b, in.potentials_b, blobs)},
                      {"image_cycles_b", image_cycles}};
+  // Only reports that have them carry these keys (a report without fields is the same as before they existed).
+  if (!in.fields.empty()) meta["fields"] = fields_meta(in.fields, blobs);
+  if (!in.samples_label.empty() || !in.potentials_note.empty())
+    meta["labels"] = {{"samples", in.samples_label}, {"potentials", in.potentials_note}};
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       << "<title>" << html_escape(title) << "</title>\n</head>\n<body>\n"

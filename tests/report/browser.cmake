@@ -1,6 +1,6 @@
 # Node.js tests of the report: the committed viewer bundle matches its sources (npm ci + esbuild), and browser
 # tests (headless Debian Chromium + playwright-core from report/viewer's lockfile). Screenshots:
-# <build>/report-browser/*.png and <build>/report-browser-infer/*.png.
+# <build>/report-browser/*.png, <build>/report-browser-infer/*.png and <build>/report-browser-field/*.png.
 if(NOT HOMAP_NODE OR NOT HOMAP_NPM)
   message(STATUS "Node.js/npm not found: report viewer bundle and browser tests skipped (scripts/test.sh)")
   return()
@@ -21,6 +21,8 @@ add_test(NAME report_browser COMMAND ${HOMAP_NODE} ${CMAKE_CURRENT_LIST_DIR}/bro
                                      --out ${CMAKE_BINARY_DIR}/report-browser)
 add_test(NAME report_browser_infer COMMAND ${HOMAP_NODE} ${CMAKE_CURRENT_LIST_DIR}/browser_test.mjs ${_browser_args}
                                            --out ${CMAKE_BINARY_DIR}/report-browser-infer --infer)
+add_test(NAME report_browser_field COMMAND ${HOMAP_NODE} ${CMAKE_CURRENT_LIST_DIR}/browser_test.mjs ${_browser_args}
+                                           --out ${CMAKE_BINARY_DIR}/report-browser-field --field)
 # One Chromium at a time (2 cores; SwiftShader renders on the CPU), and no concurrent npm ci fallback.
-set_tests_properties(report_browser report_browser_infer PROPERTIES LABELS "report;browser" TIMEOUT 600
+set_tests_properties(report_browser report_browser_infer report_browser_field PROPERTIES LABELS "report;browser" TIMEOUT 600
                      RESOURCE_LOCK homap_chromium)

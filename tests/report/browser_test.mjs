@@ -6,6 +6,7 @@
 // usage: node browser_test.mjs --homap HOMAP --out OUT_DIR --viewer-build DIR --viewer-source DIR [--infer]
 //   --viewer-build: where CMake ran `npm ci` (playwright-core is installed there if missing)
 //   --infer: test the report of `homap example` + `homap infer --report` instead of hand-made results
+//   --field: test the report of `homap field --report` (harmonic + 4-direction field on the example)
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
@@ -15,7 +16,7 @@ import path from 'node:path';
 const args = {};
 for (let i = 2; i < process.argv.length; ++i) {
   const key = process.argv[i].replace(/^--/, '');
-  if (key === 'infer') args.infer = true;
+  if (key === 'infer' || key === 'field') args[key] = true;
   else args[key] = process.argv[++i];
 }
 for (const key of ['homap', 'out', 'viewer-build', 'viewer-source'])
@@ -109,6 +110,35 @@ function inferCase() {
   return [{ name: 'report_infer', result, imageCycles: null, potentials: true }];
 }
 
+/// The per-face `vx vy vz` rows of an ASCII PLY written by `homap field`.
+function plyFaceVectors(file) {
+  const lines = fs.readFileSync(file, 'utf8').split('\n');
+  const header = lines.indexOf('end_header');
+  const vertices = Number(lines.find((l) => l.startsWith('element vertex')).split(' ')[2]);
+  const faces = Number(lines.find((l) => l.startsWith('element face')).split(' ')[2]);
+  return lines.slice(header + 1 + vertices, header + 1 + vertices + faces).map((l) => l.trim().split(/\s+/).slice(-3).map(Number));
+}
+
+function fieldCase() {
+  const dir = path.join(out, 'example');
+  homap('example', '--out', dir);
+  const [meshA, meshB, vtpm, resultPath] = [path.join(dir, 'A.obj'), path.join(dir, 'B.obj'), path.join(dir, 'twist.vtpm'), path.join(out, 'result.json')];
+  homap('infer', meshA, meshB, '--vtpm', vtpm, '-o', resultPath, '--quiet');
+  // The direction field on A: the harmonic field of coefficients (1 0 0 0) (its zeros become the cones).
+  const first = path.join(out, 'harmonic');
+  homap('field', resultPath, meshA, meshB, '--coefficients', '1 0 0 0', '--out', first, '-q');
+  const direction = path.join(out, 'direction_a.txt');
+  fs.writeFileSync(direction, plyFaceVectors(path.join(first, 'harmonic_a.ply')).map((v) => v.join(' ')).join('\n') + '\n');
+  const fieldOut = path.join(out, 'field');
+  homap('field', resultPath, meshA, meshB, '--coefficients', '0 1 0 0', '--direction-field', direction, '--n', '4',
+    '--vtpm', vtpm, '--check', '--out', fieldOut, '--report', path.join(out, 'report_field.html'), '-q');
+  const result = JSON.parse(fs.readFileSync(resultPath, 'utf8'));
+  const summary = JSON.parse(fs.readFileSync(path.join(fieldOut, 'field.json'), 'utf8'));
+  const vectors = {};
+  for (const f of ['harmonic_a', 'harmonic_b', 'direction_a', 'direction_b']) vectors[f] = plyFaceVectors(path.join(fieldOut, `${f}.ply`));
+  return [{ name: 'report_field', result, imageCycles: true, potentials: true, field: { summary, vectors } }];
+}
+
 // ---------------------------------------------------------------------------------------------- browser
 /// Pixel statistics of a WebGL canvas: fraction not equal to the background and fraction close to a palette color.
 function canvasStats(id) {
@@ -135,6 +165,87 @@ async function settle(page) {  // wait until both views have rendered the latest
   const before = await page.evaluate(() => window.homapViewer.viewList.map((v) => v.renderCount));
   await page.waitForFunction((b) => window.homapViewer.viewList.every((v, i) => v.renderCount > b[i] || !v.pending), before);
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+/// Pixels within 40 (sum of |dr|, |dg|, |db|) of an RGB color on a canvas.
+function colorPixels([id, rgb]) {
+  const src = document.getElementById(id);
+  const c = document.createElement('canvas');
+  c.width = src.width; c.height = src.height;
+  const ctx = c.getContext('2d');
+  ctx.drawImage(src, 0, 0);
+  const d = ctx.getImageData(0, 0, c.width, c.height).data;
+  let count = 0;
+  for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - rgb[0]) + Math.abs(d[i + 1] - rgb[1]) + Math.abs(d[i + 2] - rgb[2]) < 40) count += 1;
+  return count / (d.length / 4);
+}
+
+/// The fields of `homap field --report`: meta blobs = the PLY vectors, glyphs and singularities drawn, toggles work.
+async function testFields(page, c) {
+  const { summary, vectors } = c.field;
+  const info = await page.evaluate(() => {
+    const v = window.homapViewer;
+    return { fields: v.meta.fields.map((f) => ({ name: f.name, n: f.n, a: f.a && f.a.singularity_count, b: f.b && f.b.singularity_count })),
+      faces: { a: v.meta.a.faces, b: v.meta.b.faces }, labels: v.meta.labels,
+      samplesLabel: document.getElementById('show-samples').parentElement.textContent,
+      potentialsNote: document.getElementById('potentials-note')?.textContent ?? '' };
+  });
+  check(info.fields.length === 2 && info.fields[0].n === 1 && info.fields[1].n === 4,
+    `meta lists the harmonic and the 4-direction field ${JSON.stringify(info.fields)}`);
+  check(info.fields[1].a === summary.direction.on_a.singularities.length && info.fields[1].b === summary.direction.on_b.singularities.length,
+    `singularity counts = field.json (A ${info.fields[1].a}, B ${info.fields[1].b})`);
+  // The blobs as the viewer decoded them equal the PLY files (to float precision).
+  for (const [j, name] of [[0, 'harmonic'], [1, 'direction']])
+    for (const side of ['a', 'b']) {
+      const ply = vectors[`${name}_${side}`];
+      const worst = await page.evaluate(([jj, sd, rows]) => {
+        const v = window.homapViewer.fieldVectors(sd, jj);  // as the viewer decoded the blob
+        if (!v || v.length !== 3 * rows.length) return Infinity;
+        let w = 0;
+        rows.forEach((r, f) => r.forEach((x, k) => { w = Math.max(w, Math.abs(v[3 * f + k] - x) / Math.max(1, Math.abs(x))); }));
+        return w;
+      }, [j, side, ply]);
+      check(worst < 1e-6, `field ${j} on ${side.toUpperCase()}: blob = ${name}_${side}.ply (max rel. difference ${worst})`);
+    }
+  check(info.samplesLabel.includes('cones') && !info.samplesLabel.includes('map samples'), `samples labelled as cones: "${info.samplesLabel.trim()}"`);
+  check(info.potentialsNote.includes('harmonic field') && !info.potentialsNote.includes('dual 1-form'), `potentials note: "${info.potentialsNote}"`);
+  const toggles = await page.evaluate(() => [...document.querySelectorAll('[id^=show-field-]')].map((e) => ({ id: e.id, checked: e.checked })));
+  check(toggles.length === 2 && toggles[0].checked && !toggles[1].checked, `a toggle per field, the first on ${JSON.stringify(toggles)}`);
+
+  const glyphs = () => page.evaluate(() => ['a', 'b'].map((s) => [0, 1].map((j) => window.homapViewer.fieldGlyphCount(s, j))));
+  const expected = (side) => Math.min(4000, info.faces[side]);
+  let g = await glyphs();
+  check(g[0][0] === expected('a') && g[1][0] === expected('b') && g[0][1] === 0 && g[1][1] === 0,
+    `harmonic arrows drawn on ${g[0][0]} / ${g[1][0]} faces (of ${info.faces.a} / ${info.faces.b}), cross field hidden`);
+  const color = await page.evaluate(() => [0, 1].map((j) => window.homapViewer.fieldColor(j)));
+  const pixels = (side, j) => page.evaluate(colorPixels, [`canvas-${side}`, color[j]]);
+  const arrowsOn = await pixels('a', 0);
+  check(arrowsOn > 0.002, `arrows visible on A (${(100 * arrowsOn).toFixed(2)}% field-colored pixels)`);
+  await page.click('#show-field-0');
+  await page.click('#show-field-1');
+  await settle(page);
+  g = await glyphs();
+  check(g[0][0] === 0 && g[0][1] === expected('a') && g[1][1] === expected('b'), `toggles: arrows off, crosses on (${JSON.stringify(g)})`);
+  const arrowsOff = await pixels('a', 0);
+  check(arrowsOff < 0.2 * arrowsOn, `arrow pixels gone on A (${(100 * arrowsOff).toFixed(2)}%)`);
+  for (const side of ['a', 'b']) {
+    const crosses = await pixels(side, 1);
+    check(crosses > 0.002, `crosses visible on ${side.toUpperCase()} (${(100 * crosses).toFixed(2)}%)`);
+  }
+  const sing = await page.evaluate(() => ['a', 'b'].map((s) => window.homapViewer.singularityCount(s, 1)));
+  check(sing[0] === info.fields[1].a && sing[1] === info.fields[1].b, `singular vertices drawn: A ${sing[0]}, B ${sing[1]}`);
+  const legend = await page.evaluate(() => ['a', 'b'].map((s) => [...document.querySelectorAll(`#legend-${s} .field-legend[data-field="1"] .cone`)]
+    .map((e) => [Number(e.dataset.index), Number(e.dataset.count)])));
+  for (const [k, side] of [[0, 'on_a'], [1, 'on_b']]) {
+    const expectedCounts = {};
+    for (const s of summary.direction[side].singularities) expectedCounts[s.index] = (expectedCounts[s.index] ?? 0) + 1;
+    const shown = Object.fromEntries(legend[k]);
+    check(JSON.stringify(Object.keys(shown).sort()) === JSON.stringify(Object.keys(expectedCounts).sort()) &&
+          Object.entries(expectedCounts).every(([i, cnt]) => shown[i] === cnt), `legend ${side}: singularities by index ${JSON.stringify(shown)}`);
+  }
+  await page.screenshot({ path: path.join(out, `${c.name}_crosses.png`) });
+  await page.evaluate(() => { window.homapViewer.setFieldVisible(1, false); window.homapViewer.setFieldVisible(0, true); });
+  await settle(page);
 }
 
 async function testReport(browser, c) {
@@ -214,6 +325,12 @@ async function testReport(browser, c) {
     check(dashed, "B's own basis cycles are dashed");
   }
   await page.screenshot({ path: path.join(out, `${c.name}.png`) });
+  if (c.field) await testFields(page, c);
+  else {
+    const extra = await page.evaluate(() => ({ fields: window.homapViewer.fieldCount, toggles: document.querySelectorAll('[id^=show-field]').length,
+      meta: 'fields' in window.homapViewer.meta || 'labels' in window.homapViewer.meta }));
+    check(extra.fields === 0 && extra.toggles === 0 && !extra.meta, 'no fields: no field keys in the meta, no field toggles');
+  }
 
   // Potentials: isolines darken pixels; cycles toggle off.
   if (c.potentials) {
@@ -268,7 +385,7 @@ async function testReport(browser, c) {
 const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'homap-chromium-'));
 let browser;
 try {
-  const cases = args.infer ? inferCase() : handMadeCase();
+  const cases = args.field ? fieldCase() : args.infer ? inferCase() : handMadeCase();
   browser = await chromium.launchPersistentContext(userDataDir, {
     executablePath: chromiumPath, headless: true,
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',

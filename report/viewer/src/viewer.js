@@ -1,5 +1,5 @@
 // homap report viewer: reads the JSON metadata and base64 binary arrays embedded in the page and shows A and B
-// side by side with their cycles, samples and periodic potentials, plus the matrices of the result.
+// side by side with their cycles, samples, periodic potentials and fields, plus the matrices of the result.
 // Bundled with three.js into one IIFE by build.mjs and inlined into every report by the C++ writer.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -7,10 +7,13 @@ import { Line2 } from 'three/addons/lines/Line2.js';
 import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import css from './viewer.css';
+import { fieldColor, fieldGlyphs, glyphKind, indexText, SIGN_COLORS, singularitySpheres } from './fields.js';
 
 const meta = JSON.parse(document.getElementById('homap-meta').textContent);
 const result = meta.result;
 const n = 2 * result.genus;
+const fields = meta.fields ?? [];  // only in reports with fields (homap field --report)
+const labels = meta.labels ?? {};
 
 // ---------- embedded binary arrays ----------
 function decodeBlob(desc) {
@@ -26,7 +29,8 @@ function decodeBlob(desc) {
     for (let i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
   }
   el.textContent = '';  // release the text copy
-  const Type = desc.dtype === 'u32' ? Uint32Array : Float32Array;
+  const Type = { u32: Uint32Array, i32: Int32Array, f32: Float32Array }[desc.dtype];
+  if (!Type) throw new Error(`blob ${desc.id}: unknown dtype ${desc.dtype}`);
   const array = new Type(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4);
   if (array.length !== desc.count) throw new Error(`blob ${desc.id}: ${array.length} values, expected ${desc.count}`);
   return array;
@@ -162,6 +166,7 @@ class View {
     geometry.setIndex(new THREE.BufferAttribute(triangles, 1));
     this.normals = vertexNormalsOf(geometry);
     this.positions = positions;
+    this.triangles = triangles;
     this.zfield = new THREE.BufferAttribute(new Float32Array(2 * info.vertices), 2);
     geometry.setAttribute('zfield', this.zfield);
     geometry.computeBoundingSphere();
@@ -186,6 +191,7 @@ class View {
     this.samples = null;
     const samples = decodeBlob(info.samples);
     if (samples) this.addSamples(samples);
+    this.fieldGroups = fields.map((field, j) => this.addField(field, j));
     this.resetCamera();
     new ResizeObserver(() => this.resize()).observe(this.el);
     this.resize();
@@ -277,6 +283,24 @@ class View {
     this.root.add(this.samples);
   }
 
+  /// Field j on this side (null when it has no vectors here): glyphs and singular vertices in one group.
+  addField(field, j) {
+    const desc = field[this.side];
+    if (!desc) return null;
+    const group = new THREE.Group();
+    group.userData = { homapKind: 'field', index: j };
+    const vectors = decodeBlob(desc.vectors);
+    group.add(fieldGlyphs(this.positions, this.triangles, vectors, field.n, fieldColor(j)));
+    group.userData.vectors = vectors;  // all faces, as decoded (for scripting and tests)
+    const pairs = decodeBlob(desc.singularities);
+    this.singularPairs = this.singularPairs || [];
+    this.singularPairs[j] = pairs || new Int32Array(0);
+    if (pairs) group.add(singularitySpheres(this.positions, pairs, 0.014 * this.mesh.geometry.boundingSphere.radius));
+    group.visible = j === 0;  // one field at a time by default: glyphs of two fields share the barycenters
+    this.root.add(group);
+    return group;
+  }
+
   /// mode: 'off' | 'color' | 'isolines'; j: which potential.
   showPotential(mode, j, isolines) {
     const k = this.info.potential_count;
@@ -345,6 +369,26 @@ if (imageCycles) {
     ...result.basis_a.map((_, j) => h('div', { class: 'readout', 'data-j': j }, swatch(j), 'f', h('sub', {}, '*'), '[a', h('sub', {}, String(j + 1)), '] = ', ...imageReadout(j))));
 }
 
+// ---------- fields: legends ----------
+const fieldSwatch = (j) => h('span', { class: 'swatch', style: { background: `rgb(${fieldColor(j).join(',')})` } });
+const signDot = (k) => h('span', { class: 'dot', style: { background: `rgb(${(k > 0 ? SIGN_COLORS.positive : SIGN_COLORS.negative).join(',')})` } });
+for (const view of viewer.viewList) {
+  fields.forEach((field, j) => {
+    if (!view.fieldGroups[j]) return;
+    const counts = new Map();  // index numerator -> vertices
+    const pairs = view.singularPairs[j];
+    for (let s = 0; s < pairs.length; s += 2) counts.set(pairs[s + 1], (counts.get(pairs[s + 1]) ?? 0) + 1);
+    const cones = [...counts.entries()].sort((x, y) => x[0] - y[0])
+      .map(([k, c]) => h('span', { class: 'cone', 'data-index': k, 'data-count': c }, signDot(k), `${indexText(k, field.n)} \u00d7${c} `));
+    const el = h('div', { class: 'field-legend', 'data-field': j }, fieldSwatch(j), h('b', {}, field.name), ` (${glyphKind(field.n)})`,
+      cones.length ? [': singularities ', ...cones] : (field.n === 1 ? '' : ': no singularities'));
+    el.style.display = view.fieldGroups[j].visible ? '' : 'none';
+    view.fieldLegends = view.fieldLegends || [];
+    view.fieldLegends[j] = el;
+    view.legend.append(el);
+  });
+}
+
 // ---------- panel: controls ----------
 function checkbox(id, text, checked, onchange, disabled = false) {
   const input = h('input', { type: 'checkbox', id, checked, disabled, onchange: (e) => onchange(e.target.checked) });
@@ -367,17 +411,54 @@ viewer.setPotentials = (mode, j = 0, isolines = 8) => {
   potentialMode.value = mode; potentialIndex.value = String(j); isolineCount.value = String(isolines); updatePotentials();
 };
 const hasSamples = !!(A.samples || B.samples);
+const samplesLabel = labels.samples || 'map samples';
 viewer.setSamplesVisible = (on) => { for (const v of viewer.viewList) if (v.samples) v.samples.visible = on; renderAll(); };
 viewer.setCyclesVisible = (on) => { for (const v of viewer.viewList) v.cycleGroup.visible = on; renderAll(); };
+viewer.fieldCount = fields.length;
+viewer.fieldColor = fieldColor;
+viewer.setFieldVisible = (j, on) => {
+  for (const v of viewer.viewList) {
+    if (!v.fieldGroups[j]) continue;
+    v.fieldGroups[j].visible = on;
+    v.fieldLegends[j].style.display = on ? '' : 'none';
+  }
+  const box = document.getElementById(`show-field-${j}`);
+  if (box) box.checked = on;
+  renderAll();
+};
+const fieldPart = (side, j, kind) => {
+  const group = viewer.views[side].fieldGroups[j];
+  const part = group && group.children.find((o) => o.userData.homapKind === kind);
+  return part && group.visible ? part.userData : null;
+};
+/// Glyphs / singular vertices of field j drawn on a side (0 while the field is hidden or not on that side).
+viewer.fieldGlyphCount = (side, j) => fieldPart(side, j, 'field-glyphs')?.glyphs ?? 0;
+viewer.fieldVectors = (side, j) => viewer.views[side].fieldGroups[j]?.userData.vectors ?? null;
+viewer.singularityCount = (side, j) => fieldPart(side, j, 'field-singularities')?.count ?? 0;
+function fieldToggle(field, j) {
+  const faces = (side) => {
+    const group = viewer.views[side].fieldGroups[j];
+    if (!group) return `not on ${side.toUpperCase()}`;
+    const glyphs = group.children[0].userData.glyphs, all = viewer.views[side].info.faces;
+    return `${side.toUpperCase()}: ${glyphs === all ? 'every face' : `${glyphs.toLocaleString()} of ${all.toLocaleString()} faces`}`;
+  };
+  return h('label', {}, h('input', { type: 'checkbox', id: `show-field-${j}`, checked: j === 0,
+    onchange: (e) => viewer.setFieldVisible(j, e.target.checked) }), ' ', fieldSwatch(j), `${field.name} (${glyphKind(field.n)}; ${faces('a')}, ${faces('b')})`);
+}
+const fieldControls = fields.length === 0 ? [] : [h('div', { id: 'fields' }, h('b', {}, 'Fields'), ...fields.map(fieldToggle),
+  h('div', { class: 'note' }, 'glyphs at face barycenters (a sample when there are more than 4000 faces); ',
+    signDot(1), 'positive and ', signDot(-1), 'negative singular vertices, index in the legend'))];
 
 panel.append(h('h2', {}, 'View'),
   checkbox('link-cameras', 'link cameras', true, (on) => { viewer.linked = on; if (on) B.copyCameraFrom(A); }),
   checkbox('show-cycles', 'cycles', true, (on) => viewer.setCyclesVisible(on)),
-  checkbox('show-samples', hasSamples ? `map samples (${(A.info.samples?.count ?? B.info.samples.count) / 3})` : 'map samples (none embedded)', false,
+  checkbox('show-samples', hasSamples ? `${samplesLabel} (${(A.info.samples?.count ?? B.info.samples.count) / 3})` : `${samplesLabel} (none embedded)`, false,
     (on) => viewer.setSamplesVisible(on), !hasSamples),
+  ...fieldControls,
   h('label', {}, 'potentials ', potentialMode, ' ', potentialIndex, ' isolines/period ', isolineCount),
   potentialCount === 0 ? h('div', { class: 'note' }, 'no potentials embedded') :
-    h('div', { class: 'note' }, 'A: periodic potential \u03c6', h('sub', {}, 'j'), ' of a', h('sub', {}, 'j'), '\u2019s dual 1-form; B: its transport f(z', h('sub', {}, 'j'), ') (Fig. 5c\u2013d). Gray: undefined.'),
+    labels.potentials ? h('div', { class: 'note', id: 'potentials-note' }, labels.potentials) :
+    h('div', { class: 'note', id: 'potentials-note' }, 'A: periodic potential \u03c6', h('sub', {}, 'j'), ' of a', h('sub', {}, 'j'), '\u2019s dual 1-form; B: its transport f(z', h('sub', {}, 'j'), ') (Fig. 5c\u2013d). Gray: undefined.'),
   h('button', { id: 'reset-view', onclick: () => { for (const v of viewer.viewList) v.resetCamera(); } }, 'reset view'),
   h('div', { class: 'note' }, 'drag: rotate \u00b7 wheel: zoom \u00b7 right-drag: pan'));
 
