@@ -1,6 +1,6 @@
-// The HTML report: one self-contained file = a JSON metadata block (result + palette + sizes), the geometry as
-// base64 little-endian Float32/Uint32 arrays in <script type="application/octet-stream"> blocks, and the viewer
-// bundle (three.js + OrbitControls + viewer.js), inlined at build time (report/viewer/).
+// The HTML report: one self-contained file = a JSON metadata block (result + palette + sizes), the geometry and
+// any fields as base64 little-endian Float32/Uint32/Int32 arrays in <script type="application/octet-stream">
+// blocks, and the viewer bundle (three.js + OrbitControls + viewer.js), inlined at build time (report/viewer/).
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -89,12 +89,13 @@ void validate_field(const ReportField& field, size_t j, const Surface& a, const 
   if (field.name.empty()) throw InputError(what + " has no name");
   if (field.n != 1 && field.n != 2 && field.n != 4)
     throw InputError(what + ": n = " + std::to_string(field.n) + ", expected 1 (vectors), 2 (lines) or 4 (crosses)");
-  if (field.vectors_a.rows() == 0 && field.vectors_b.rows() == 0) throw InputError(what + " has vectors on neither side");
+  if (field.vectors_a.rows() == 0 && field.vectors_b.rows() == 0)
+    throw InputError(what + " has vectors on neither side");
   for (const auto& [vectors, index, s, name] : {std::tuple{&field.vectors_a, &field.index_a, &a, "A"},
                                                 std::tuple{&field.vectors_b, &field.index_b, &b, "B"}}) {
     if (vectors->rows() != 0 && vectors->rows() != s->num_faces())
-      throw InputError(what + " has " + std::to_string(vectors->rows()) + " vectors on " + name + " but " + s->source() +
-                       " has " + std::to_string(s->num_faces()) + " faces");
+      throw InputError(what + " has " + std::to_string(vectors->rows()) + " vectors on " + name + " but " +
+                       s->source() + " has " + std::to_string(s->num_faces()) + " faces");
     for (Index f = 0; f < vectors->rows(); ++f)
       if (!vectors->row(f).allFinite())
         throw InputError(what + ": the vector of face " + std::to_string(f) + " on " + name + " is not finite");

@@ -140,8 +140,10 @@ function fieldCase() {
 }
 
 // ---------------------------------------------------------------------------------------------- browser
-/// Pixel statistics of a WebGL canvas: fraction not equal to the background and fraction close to a palette color.
-function canvasStats(id) {
+/// Pixel statistics of a WebGL canvas: fraction not equal to the background, fraction close to a palette color
+/// and, for arg = [id, rgb], fraction within 40 (sum of |dr|, |dg|, |db|) of rgb.
+function canvasStats(arg) {
+  const [id, color] = Array.isArray(arg) ? arg : [arg, null];
   const src = document.getElementById(id);
   const c = document.createElement('canvas');
   c.width = src.width; c.height = src.height;
@@ -149,35 +151,24 @@ function canvasStats(id) {
   ctx.drawImage(src, 0, 0);
   const d = ctx.getImageData(0, 0, c.width, c.height).data;
   const bg = [245, 245, 243], palette = window.homapViewer.meta.palette;
-  let foreground = 0, cycle = 0, dark = 0, hash = 0;
+  let foreground = 0, cycle = 0, dark = 0, hash = 0, colored = 0;
   for (let i = 0; i < d.length; i += 4) {
     const r = d[i], g = d[i + 1], b = d[i + 2];
+    if (color && Math.abs(r - color[0]) + Math.abs(g - color[1]) + Math.abs(b - color[2]) < 40) colored += 1;
     hash = (hash * 31 + r * 3 + g * 5 + b * 7) >>> 0;
     if (Math.abs(r - bg[0]) + Math.abs(g - bg[1]) + Math.abs(b - bg[2]) > 6) foreground += 1;
     if (r + g + b < 90) dark += 1;
     for (const p of palette) if (Math.abs(r - p[0]) + Math.abs(g - p[1]) + Math.abs(b - p[2]) < 40) { cycle += 1; break; }
   }
   const total = d.length / 4;
-  return { width: c.width, height: c.height, foreground: foreground / total, cycle: cycle / total, dark: dark / total, hash };
+  return { width: c.width, height: c.height, foreground: foreground / total, cycle: cycle / total, dark: dark / total, hash,
+    colored: colored / total };
 }
 
 async function settle(page) {  // wait until both views have rendered the latest change
   const before = await page.evaluate(() => window.homapViewer.viewList.map((v) => v.renderCount));
   await page.waitForFunction((b) => window.homapViewer.viewList.every((v, i) => v.renderCount > b[i] || !v.pending), before);
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-}
-
-/// Pixels within 40 (sum of |dr|, |dg|, |db|) of an RGB color on a canvas.
-function colorPixels([id, rgb]) {
-  const src = document.getElementById(id);
-  const c = document.createElement('canvas');
-  c.width = src.width; c.height = src.height;
-  const ctx = c.getContext('2d');
-  ctx.drawImage(src, 0, 0);
-  const d = ctx.getImageData(0, 0, c.width, c.height).data;
-  let count = 0;
-  for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - rgb[0]) + Math.abs(d[i + 1] - rgb[1]) + Math.abs(d[i + 2] - rgb[2]) < 40) count += 1;
-  return count / (d.length / 4);
 }
 
 /// The fields of `homap field --report`: meta blobs = the PLY vectors, glyphs and singularities drawn, toggles work.
@@ -218,7 +209,7 @@ async function testFields(page, c) {
   check(g[0][0] === expected('a') && g[1][0] === expected('b') && g[0][1] === 0 && g[1][1] === 0,
     `harmonic arrows drawn on ${g[0][0]} / ${g[1][0]} faces (of ${info.faces.a} / ${info.faces.b}), cross field hidden`);
   const color = await page.evaluate(() => [0, 1].map((j) => window.homapViewer.fieldColor(j)));
-  const pixels = (side, j) => page.evaluate(colorPixels, [`canvas-${side}`, color[j]]);
+  const pixels = async (side, j) => (await page.evaluate(canvasStats, [`canvas-${side}`, color[j]])).colored;
   const arrowsOn = await pixels('a', 0);
   check(arrowsOn > 0.002, `arrows visible on A (${(100 * arrowsOn).toFixed(2)}% field-colored pixels)`);
   await page.click('#show-field-0');

@@ -1,12 +1,17 @@
 #pragma once
-// Reading an HTML report back in tests: its JSON meta block and its base64 blobs (docs/report.md "File layout").
+// Reading an HTML report back in tests: its JSON meta block and its base64 blobs (docs/report.md "File layout"),
+// and writing one to a string or expecting an InputError.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "homap/error.h"
+#include "homap/report.h"
 
 namespace homap::test {
 
@@ -57,6 +62,22 @@ std::vector<T> blob(const std::string& html, const json& desc) {
   std::memcpy(values.data(), bytes.data(), values.size() * sizeof(T));
   EXPECT_EQ(values.size(), desc.at("count").get<size_t>());
   return values;
+}
+
+inline std::string html_of(const ReportInputs& in) {
+  std::ostringstream out;
+  write_report_html(out, in);
+  return out.str();
+}
+
+/// Every bad input names what is wrong.
+inline void expect_input_error(const ReportInputs& in, const std::string& needle) {
+  try {
+    html_of(in);
+    ADD_FAILURE() << "no InputError; expected one mentioning '" << needle << "'";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace homap::test

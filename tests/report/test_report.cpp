@@ -19,6 +19,8 @@ namespace {
 
 using nlohmann::json;
 using test::blob;
+using test::expect_input_error;
+using test::html_of;
 using test::report_meta;
 using test::script_content;
 namespace fs = std::filesystem;
@@ -83,12 +85,6 @@ struct Fixture {
     return in;
   }
 };
-
-std::string html_of(const ReportInputs& in) {
-  std::ostringstream out;
-  write_report_html(out, in);
-  return out.str();
-}
 
 // ------------------------------------------------------------------------------------------------- HTML
 
@@ -200,16 +196,6 @@ TEST(ReportHtml, LargeMeshIsCompactBinary) {
   EXPECT_GE(size, geometry + fixed);
   EXPECT_LE(size, geometry + fixed + 4096) << "more than geometry + viewer + result: per-vertex text?";
   fs::remove(path);
-}
-
-// Every bad input names what is wrong.
-void expect_input_error(const ReportInputs& in, const std::string& needle) {
-  try {
-    html_of(in);
-    ADD_FAILURE() << "no InputError; expected one mentioning '" << needle << "'";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
 }
 
 TEST(ReportHtml, BadInputs) {

@@ -17,6 +17,8 @@ namespace {
 
 using nlohmann::json;
 using test::blob;
+using test::expect_input_error;
+using test::html_of;
 using test::report_meta;
 
 constexpr int kNu = 20, kNv = 10;
@@ -63,12 +65,6 @@ struct Fixture {
     return f;
   }
 };
-
-std::string html_of(const ReportInputs& in) {
-  std::ostringstream out;
-  write_report_html(out, in);
-  return out.str();
-}
 
 void expect_vectors(const std::string& html, const json& desc, const MatrixX3d& expected) {
   const auto values = blob<float>(html, desc);
@@ -154,15 +150,6 @@ TEST(ReportFields, ReportWithoutFieldsHasNoneOfTheNewKeys) {
   for (int k = 0; k < 4; ++k) {
     const std::string id = "homap-blob-" + std::to_string(k);
     EXPECT_EQ(test::script_content(html_with, id), test::script_content(html, id));
-  }
-}
-
-void expect_input_error(const ReportInputs& in, const std::string& needle) {
-  try {
-    html_of(in);
-    ADD_FAILURE() << "no InputError; expected one mentioning '" << needle << "'";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
   }
 }
 
