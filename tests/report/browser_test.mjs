@@ -223,6 +223,24 @@ async function testFields(page, c) {
     const crosses = await pixels(side, 1);
     check(crosses > 0.002, `crosses visible on ${side.toUpperCase()} (${(100 * crosses).toFixed(2)}%)`);
   }
+  // Glyph shapes: an arrow is 3 segments (shaft + head), a cross 2 perpendicular segments of equal length.
+  const shapes = await page.evaluate(() => ['a', 'b'].map((s) => [0, 1].map((j) => {
+    const glyphs = window.homapViewer.views[s].fieldGroups[j].children[0];
+    const start = glyphs.geometry.attributes.instanceStart, end = glyphs.geometry.attributes.instanceEnd;
+    let worst = 0;
+    if (j === 1)
+      for (let i = 0; i + 1 < start.count; i += 2) {
+        const d = [0, 1].map((k) => [end.getX(i + k) - start.getX(i + k), end.getY(i + k) - start.getY(i + k), end.getZ(i + k) - start.getZ(i + k)]);
+        const len = d.map((v) => Math.hypot(...v));
+        worst = Math.max(worst, Math.abs(d[0][0] * d[1][0] + d[0][1] * d[1][1] + d[0][2] * d[1][2]) / (len[0] * len[1]), Math.abs(len[0] - len[1]) / len[0]);
+      }
+    return { segments: start.count, glyphs: glyphs.userData.glyphs, worst };
+  })));
+  for (const [k, side] of [[0, 'A'], [1, 'B']]) {
+    const [arrows, crosses] = shapes[k];
+    check(arrows.segments === 3 * arrows.glyphs && crosses.segments === 2 * crosses.glyphs && crosses.worst < 1e-3,
+      `${side}: arrows of 3 segments, crosses of 2 perpendicular equal segments (${JSON.stringify(shapes[k])})`);
+  }
   const sing = await page.evaluate(() => ['a', 'b'].map((s) => window.homapViewer.singularityCount(s, 1)));
   check(sing[0] === info.fields[1].a && sing[1] === info.fields[1].b, `singular vertices drawn: A ${sing[0]}, B ${sing[1]}`);
   const legend = await page.evaluate(() => ['a', 'b'].map((s) => [...document.querySelectorAll(`#legend-${s} .field-legend[data-field="1"] .cone`)]
