@@ -136,7 +136,13 @@ function fieldCase() {
   const summary = JSON.parse(fs.readFileSync(path.join(fieldOut, 'field.json'), 'utf8'));
   const vectors = {};
   for (const f of ['harmonic_a', 'harmonic_b', 'direction_a', 'direction_b']) vectors[f] = plyFaceVectors(path.join(fieldOut, `${f}.ply`));
-  return [{ name: 'report_field', result, imageCycles: true, potentials: true, field: { summary, vectors } }];
+  // The same directions as a line field (n = 2) alone: segments, no harmonic field, no image loops.
+  const linesOut = path.join(out, 'field_lines');
+  homap('field', resultPath, meshA, meshB, '--direction-field', direction, '--n', '2', '--vtpm', vtpm, '--out', linesOut,
+    '--report', path.join(out, 'report_field_lines.html'), '-q');
+  const lines = JSON.parse(fs.readFileSync(path.join(linesOut, 'field.json'), 'utf8'));
+  return [{ name: 'report_field', result, imageCycles: true, potentials: true, field: { summary, vectors } },
+    { name: 'report_field_lines', result, imageCycles: false, potentials: false, field: { summary: lines, lines: true } }];
 }
 
 // ---------------------------------------------------------------------------------------------- browser
@@ -171,8 +177,29 @@ async function settle(page) {  // wait until both views have rendered the latest
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 }
 
+/// A line field alone: one field of n = 2, one segment per glyph, its singular vertices drawn.
+async function testLineField(page, c) {
+  const { summary } = c.field;
+  const r = await page.evaluate(() => {
+    const v = window.homapViewer;
+    return { fields: v.meta.fields.map((f) => [f.name, f.n]), faces: [v.meta.a.faces, v.meta.b.faces],
+      toggle: document.getElementById('show-field-0')?.checked, potentials: v.meta.a.potential_count,
+      shapes: ['a', 'b'].map((s) => { const g = v.views[s].fieldGroups[0].children[0]; return [g.geometry.attributes.instanceStart.count, g.userData.glyphs]; }),
+      singular: ['a', 'b'].map((s) => v.singularityCount(s, 0)) };
+  });
+  check(JSON.stringify(r.fields) === JSON.stringify([['2-direction field', 2]]) && r.toggle && r.potentials === 0,
+    `line field alone, shown at load, no potentials ${JSON.stringify(r.fields)}`);
+  check(r.shapes.every(([segments, glyphs], k) => segments === glyphs && glyphs === Math.min(4000, r.faces[k])),
+    `one segment per glyph, min(|F|, 4000) glyphs ${JSON.stringify(r.shapes)}`);
+  check(r.singular[0] === summary.direction.on_a.singularities.length && r.singular[1] === summary.direction.on_b.singularities.length,
+    `singular vertices drawn = field.json (A ${r.singular[0]}, B ${r.singular[1]})`);
+  const pixels = (await page.evaluate(canvasStats, ['canvas-b', await page.evaluate(() => window.homapViewer.fieldColor(0))])).colored;
+  check(pixels > 0.002, `segments visible on B (${(100 * pixels).toFixed(2)}%)`);
+}
+
 /// The fields of `homap field --report`: meta blobs = the PLY vectors, glyphs and singularities drawn, toggles work.
 async function testFields(page, c) {
+  if (c.field.lines) return testLineField(page, c);
   const { summary, vectors } = c.field;
   const info = await page.evaluate(() => {
     const v = window.homapViewer;
