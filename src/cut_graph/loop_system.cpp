@@ -1,0 +1,231 @@
+#include "cut_graph/loop_system.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+#include <cmath>
+
+#include "cut_graph/arc_search.h"
+#include "homap/error.h"
+
+namespace homap::cut_detail {
+namespace {
+
+constexpr int kMaxRepairs = 12;
+
+/// The root's neighbours counter-clockwise and the loop end (or 0) on each spoke.
+struct Star {
+  std::vector<Index> spokes;
+  std::vector<int> code;
+};
+
+Star root_star(const Side& side) {
+  const Surface& s = side.pm.surface();
+  Star star;
+  const Index h0 = s.vertex_halfedge(side.root);
+  Index h = h0;
+  do {
+    star.spokes.push_back(s.head(h));
+    h = s.next_around(h);
+  } while (h != h0);
+  star.code.assign(star.spokes.size(), 0);
+  for (std::size_t k = 0; k < side.loops.size(); ++k) {
+    const auto& loop = side.loops[k];
+    for (std::size_t i = 0; i < star.spokes.size(); ++i) {
+      if (star.spokes[i] == loop[1]) star.code[i] = int(k) + 1;
+      if (star.spokes[i] == loop.back()) star.code[i] = -(int(k) + 1);
+    }
+  }
+  return star;
+}
+
+/// Spokes without an end that follow the end `after` counter-clockwise, up to the next end.
+std::vector<Index> gap(const Star& star, int after) {
+  const std::size_t d = star.spokes.size();
+  const auto it = std::find(star.code.begin(), star.code.end(), after);
+  if (it == star.code.end()) throw NumericalError(fmt::format("cut graph: loop end {} not at the root", after));
+  std::vector<Index> out;
+  for (std::size_t i = std::size_t(it - star.code.begin()) + 1;; ++i) {
+    if (star.code[i % d] != 0) break;
+    out.push_back(star.spokes[i % d]);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<char> cut_vertices(const Side& side) {
+  std::vector<char> on(side.pm.surface().num_vertices(), 0);
+  on[side.root] = 1;
+  for (const auto& loop : side.loops)
+    for (Index v : loop) on[v] = 1;
+  return on;
+}
+
+std::vector<char> cut_edges(const Side& side) {
+  const Surface& s = side.pm.surface();
+  std::vector<char> cut(s.num_edges(), 0);
+  for (const auto& loop : side.loops)
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const Index h = s.find_halfedge(loop[i], loop[(i + 1) % loop.size()]);
+      if (h < 0) throw NumericalError("cut graph: a loop uses a pair of vertices that is not an edge");
+      cut[s.edge(h)] = 1;
+    }
+  return cut;
+}
+
+void split_chords(Side& side) {
+  const Surface& s = side.pm.surface();
+  const std::vector<char> on = cut_vertices(side), cut = cut_edges(side);
+  std::vector<char> split(s.num_edges(), 0);
+  for (Index e = 0; e < s.num_edges(); ++e) split[e] = !cut[e] && on[s.E()(e, 0)] && on[s.E()(e, 1)];
+  side.pm = split_edges(side.pm, split);
+}
+
+std::vector<int> root_rotation(const Side& side) {
+  const Star star = root_star(side);
+  std::vector<int> ends;
+  for (int c : star.code)
+    if (c != 0) ends.push_back(c);
+  const auto first = std::find(ends.begin(), ends.end(), 1);
+  if (first != ends.end()) std::rotate(ends.begin(), first, ends.end());
+  return ends;
+}
+
+Sectors sectors_of_loop(const std::vector<int>& rotation, int k) {
+  std::vector<int> restricted;
+  for (int c : rotation)
+    if (std::abs(c) <= k + 1) restricted.push_back(c);
+  Sectors sectors;
+  if (k == 0) return sectors;
+  const int n = int(restricted.size());
+  auto position = [&](int code) { return int(std::find(restricted.begin(), restricted.end(), code) - restricted.begin()); };
+  auto predecessor = [&](int i) {
+    for (int j = 1; j < n; ++j) {
+      const int c = restricted[(i - j + n) % n];
+      if (std::abs(c) != k + 1) return c;
+    }
+    return 0;
+  };
+  const int out = position(k + 1), in = position(-(k + 1));
+  sectors.out_after = predecessor(out);
+  sectors.in_after = predecessor(in);
+  if (sectors.out_after == sectors.in_after) {
+    const int after = position(sectors.out_after);
+    sectors.out_first = restricted[(after + 1) % n] == k + 1;
+  }
+  return sectors;
+}
+
+void add_loop(Side& side, const LoopRequest& request, std::size_t max_states) {
+  const int k = int(side.loops.size());
+  const bool free_class = request.periods.size() == 0;
+  std::vector<Eigen::VectorXi> earlier;
+  for (const auto& loop : side.loops) earlier.push_back(loop_periods(side.pm, loop));
+  split_chords(side);
+  if (k > 0) {
+    // Every sector between consecutive ends gets two spokes, so that two ends can share one.
+    const Surface& s = side.pm.surface();
+    const Star star = root_star(side);
+    std::vector<char> split(s.num_edges(), 0);
+    bool any = false;
+    for (int c : star.code)
+      if (c != 0 && gap(star, c).size() < 2) {
+        const std::size_t i = std::size_t(std::find(star.code.begin(), star.code.end(), c) - star.code.begin());
+        const Index h = s.find_halfedge(side.root, star.spokes[i]);
+        split[s.edge(Surface::next(h))] = 1;  // the edge from this end's spoke to the next spoke
+        any = true;
+      }
+    if (any) side.pm = split_edges(side.pm, split);
+  }
+  // A shortest loop may touch itself, typically a lasso whose stem runs out and back along the same edges (the
+  // mesh is too coarse for two parallel paths). Repair: the repeated vertices are kept out of the next search (a
+  // slit or puncture of the cut surface, so the class and the sectors stay realizable) and the edges around
+  // them are split, which opens corridors on both sides.
+  std::vector<char> avoided(side.pm.surface().num_vertices(), 0);
+  int free_out_after = 0;  // free sectors: the end the chosen sector follows
+  for (int attempt = 0;; ++attempt) {
+    const Surface& s = side.pm.surface();
+    const Star star = root_star(side);
+    ArcQuery q;
+    q.root = side.root;
+    q.blocked = cut_vertices(side);
+    avoided.resize(s.num_vertices(), 0);
+    for (Index v = 0; v < s.num_vertices(); ++v) q.blocked[v] = q.blocked[v] || avoided[v];
+    q.target = request.periods;
+    q.free_class = free_class;
+    q.independent_of = earlier;
+    q.max_states = max_states;
+    q.what = fmt::format("cut graph on {} ({}), loop {}", side.name, s.source(), k);
+    std::vector<Index> all;
+    for (std::size_t i = 0; i < star.spokes.size(); ++i)
+      if (star.code[i] == 0) all.push_back(star.spokes[i]);
+    auto except = [&](const std::vector<Index>& g) {
+      std::vector<Index> rest;
+      for (Index v : all)
+        if (std::find(g.begin(), g.end(), v) == g.end()) rest.push_back(v);
+      return rest;
+    };
+    if (k == 0) {
+      q.out_spokes = q.in_spokes = all;
+    } else if (request.free_sectors) {
+      if (free_out_after == 0) {
+        // Choose the sector to leave from: the one whose shortest loop (ending in another sector) is shortest.
+        double best = std::numeric_limits<double>::infinity();
+        for (int c : star.code) {
+          if (c == 0) continue;
+          ArcQuery trial = q;
+          trial.out_spokes = gap(star, c);
+          trial.in_spokes = except(trial.out_spokes);
+          if (const auto arc = shortest_arc(side.pm, trial); arc && arc->length < best) best = arc->length, free_out_after = c;
+        }
+        if (free_out_after == 0)
+          throw NumericalError(fmt::format("{}: no loop avoids the earlier loops", q.what));
+      }
+      q.out_spokes = gap(star, free_out_after);
+      q.in_spokes = except(q.out_spokes);
+    } else if (request.sectors.out_after != request.sectors.in_after) {
+      q.out_spokes = gap(star, request.sectors.out_after);
+      q.in_spokes = gap(star, request.sectors.in_after);
+    } else {
+      const std::vector<Index> g = gap(star, request.sectors.out_after);
+      const std::size_t half = (g.size() + 1) / 2;
+      std::vector<Index> first(g.begin(), g.begin() + std::ptrdiff_t(half));
+      std::vector<Index> second(g.begin() + std::ptrdiff_t(half), g.end());
+      q.out_spokes = request.sectors.out_first ? first : second;
+      q.in_spokes = request.sectors.out_first ? second : first;
+    }
+    const std::optional<ArcResult> arc = shortest_arc(side.pm, q);
+    if (!arc)
+      throw NumericalError(fmt::format("{}: no loop in the requested class avoids the earlier loops between the "
+                                       "requested sectors at the root{}",
+                                       q.what, attempt ? fmt::format(" (after {} repairs)", attempt) : ""));
+    std::vector<int> count(s.num_vertices(), 0);
+    std::vector<Index> repeated;
+    for (std::size_t i = 1; i < arc->loop.size(); ++i)
+      if (++count[arc->loop[i]] == 2) repeated.push_back(arc->loop[i]);
+    if (repeated.empty()) {
+      side.loops.push_back(arc->loop);
+      return;
+    }
+    if (attempt >= kMaxRepairs)
+      throw NumericalError(fmt::format("{}: the shortest loop in the requested class is still not simple after "
+                                       "{} repairs",
+                                       q.what, attempt));
+    const std::vector<char> cut = cut_edges(side);
+    std::vector<char> split(s.num_edges(), 0);
+    for (Index v : repeated) {
+      avoided[v] = 1;
+      const Index h0 = s.vertex_halfedge(v);
+      Index h = h0;
+      do {
+        if (!cut[s.edge(h)]) split[s.edge(h)] = 1;
+        h = s.next_around(h);
+      } while (h != h0);
+    }
+    side.pm = split_edges(side.pm, split);
+  }
+}
+
+}  // namespace homap::cut_detail
