@@ -31,6 +31,9 @@ struct RefinedSurface {
 /// The unrefined surface as a RefinedSurface (identity correspondence).
 RefinedSurface unrefined(const Surface& s);
 
+/// The default root: the vertex closest to the centroid of the vertices (as tree_cotree_basis).
+Index default_root(const Surface& s);
+
 struct CutGraphOptions {
   Index root_a = -1;  ///< -1: the vertex of A closest to its centroid (as tree_cotree_basis)
   Index root_b = -1;  ///< -1: the vertex of B closest to root_a's position
@@ -65,9 +68,10 @@ struct CompatibleCutGraphs {
   bool classes_match = true;
 };
 
-/// Builds and verifies compatible cut graphs. A's loops are shortest loops through root_a in the classes of
-/// the tree-cotree basis rooted there, embedded one after another on A cut along the previous ones; B's loops
-/// are embedded the same way, each from and to the corner sectors at root_b that reproduce A's cyclic order.
+/// Builds and verifies compatible cut graphs. A's loops are grown one after another on A cut along the previous
+/// ones, each the shortest loop through root_a whose class is independent of the earlier ones and whose ends
+/// separate an earlier loop's (a greedy system of loops); B's loops are grown the same way in the classes
+/// M h_k, each from and to the corner sectors at root_b that reproduce A's cyclic order.
 /// Where the mesh is too coarse for disjoint loops, edges are split (see docs/homeomorphism.md). Throws
 /// InputError for genus mismatch, a wrong-sized or non-symplectic M, roots out of range; NumericalError when
 /// a search exceeds its budget or a verification fails (each side one disk with χ = 1 and one boundary loop,

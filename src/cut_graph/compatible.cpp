@@ -3,6 +3,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <numeric>
 
 #include "cut_graph/loop_system.h"
 #include "homap/error.h"
@@ -11,13 +12,6 @@ namespace homap {
 namespace {
 
 using cut_detail::Side;
-
-Index closest_to_centroid(const Surface& s) {
-  const Eigen::RowVector3d c = s.V().colwise().mean();
-  Index best = 0;
-  (s.V().rowwise() - c).rowwise().squaredNorm().minCoeff(&best);
-  return best;
-}
 
 /// Checks one side's loops (simple, meeting only at the root), cuts it and reads the boundary word.
 LoopSystem finish_side(Side& side, const PeriodCochains& cochains) {
@@ -71,6 +65,13 @@ LoopSystem finish_side(Side& side, const PeriodCochains& cochains) {
 
 }  // namespace
 
+Index default_root(const Surface& s) {
+  const Eigen::RowVector3d c = s.V().colwise().mean();
+  Index best = 0;
+  (s.V().rowwise() - c).rowwise().squaredNorm().minCoeff(&best);
+  return best;
+}
+
 CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis& basis_a, const Surface& b,
                                           const HomologyBasis& basis_b, const MatrixXi& m,
                                           const CutGraphOptions& options) {
@@ -87,7 +88,7 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
   if (m.transpose() * basis_b.intersection_form * m != basis_a.intersection_form)
     throw InputError("homology map M does not satisfy Mᵀ Ω_B M = Ω_A (orientation-reversing maps are not "
                      "supported by the homeomorphism construction)");
-  const Index root_a = options.root_a >= 0 ? options.root_a : closest_to_centroid(a);
+  const Index root_a = options.root_a >= 0 ? options.root_a : default_root(a);
   if (root_a >= a.num_vertices())
     throw InputError(fmt::format("root on A: vertex {} out of range ({} has {} vertices)", root_a, a.source(),
                                  a.num_vertices()));
@@ -100,17 +101,47 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
   const PeriodCochains cochains_a = period_cochains(a, basis_a), cochains_b = period_cochains(b, basis_b);
   // A: the greedy system (each loop the shortest whose class is independent of the earlier ones, crossing an
   // earlier one), so that on B every loop's two ends fall into different sectors.
-  Side side_a{cut_detail::period_mesh(a, cochains_a), root_a, {}, "A"};
+  Side side_a{cut_detail::period_mesh(a, cochains_a), root_a, {}, {}, "A"};
   for (int k = 0; k < 2 * g; ++k) cut_detail::add_loop(side_a, {}, options.max_states);
   LoopSystem system_a = finish_side(side_a, cochains_a);
-  Side side_b{cut_detail::period_mesh(b, cochains_b), root_b, {}, "B"};
-  for (int k = 0; k < 2 * g; ++k) {
-    cut_detail::LoopRequest request;
-    if (options.homology_constraint) request.periods = cochains_b.periods_of_class(m * system_a.classes.col(k));
-    request.free_sectors = false;
-    request.sectors = cut_detail::sectors_of_loop(system_a.rotation, k);
-    cut_detail::add_loop(side_b, request, options.max_states);
+  Side side_b{cut_detail::period_mesh(b, cochains_b), root_b, {}, {}, "B"};
+  // B's loops are placed in A's order where possible. A loop whose shortest representative cannot be made
+  // simple on the current cut surface is deferred, and the next one tried: the later cut surface is more
+  // constrained, which often leaves only simple routes.
+  std::vector<int> placed, pending(2 * g);
+  std::iota(pending.begin(), pending.end(), 0);
+  side_b.labels.reserve(2 * g);
+  while (!pending.empty()) {
+    std::string failures;
+    bool done = false;
+    for (std::size_t i = 0; i < pending.size() && !done; ++i) {
+      const int k = pending[i];
+      cut_detail::LoopRequest request;
+      if (options.homology_constraint) request.periods = cochains_b.periods_of_class(m * system_a.classes.col(k));
+      request.free_sectors = false;
+      request.sectors = cut_detail::sectors_of_loop(system_a.rotation, placed, k);
+      request.label = k;
+      Side trial = side_b;
+      try {
+        cut_detail::add_loop(trial, request, options.max_states);
+      } catch (const NumericalError& e) {
+        failures += fmt::format("\n  {}", e.what());
+        continue;
+      }
+      side_b = std::move(trial);
+      placed.push_back(k);
+      pending.erase(pending.begin() + std::ptrdiff_t(i));
+      done = true;
+    }
+    if (!done)
+      throw NumericalError(fmt::format("cut graph on B ({}): none of the remaining loops {} can be placed:{}",
+                                       b.source(), pending, failures));
   }
+  // Back to A's labels.
+  std::vector<std::vector<Index>> ordered(2 * g);
+  for (int i = 0; i < 2 * g; ++i) ordered[side_b.labels[i]] = side_b.loops[i];
+  side_b.loops = std::move(ordered);
+  side_b.labels.clear();
   CompatibleCutGraphs out{std::move(system_a), finish_side(side_b, cochains_b), m, options.homology_constraint,
                           true};
   if (out.b.rotation != out.a.rotation || out.b.boundary_word != out.a.boundary_word)

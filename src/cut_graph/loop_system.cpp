@@ -33,8 +33,9 @@ Star root_star(const Side& side) {
   for (std::size_t k = 0; k < side.loops.size(); ++k) {
     const auto& loop = side.loops[k];
     for (std::size_t i = 0; i < star.spokes.size(); ++i) {
-      if (star.spokes[i] == loop[1]) star.code[i] = int(k) + 1;
-      if (star.spokes[i] == loop.back()) star.code[i] = -(int(k) + 1);
+      const int label = side.labels.empty() ? int(k) : side.labels[k];
+      if (star.spokes[i] == loop[1]) star.code[i] = label + 1;
+      if (star.spokes[i] == loop.back()) star.code[i] = -(label + 1);
     }
   }
   return star;
@@ -93,12 +94,13 @@ std::vector<int> root_rotation(const Side& side) {
   return ends;
 }
 
-Sectors sectors_of_loop(const std::vector<int>& rotation, int k) {
+Sectors sectors_of_loop(const std::vector<int>& rotation, const std::vector<int>& placed, int k) {
   std::vector<int> restricted;
   for (int c : rotation)
-    if (std::abs(c) <= k + 1) restricted.push_back(c);
+    if (std::abs(c) == k + 1 || std::find(placed.begin(), placed.end(), std::abs(c) - 1) != placed.end())
+      restricted.push_back(c);
   Sectors sectors;
-  if (k == 0) return sectors;
+  if (placed.empty()) return sectors;
   const int n = int(restricted.size());
   auto position = [&](int code) { return int(std::find(restricted.begin(), restricted.end(), code) - restricted.begin()); };
   auto predecessor = [&](int i) {
@@ -207,6 +209,7 @@ void add_loop(Side& side, const LoopRequest& request, std::size_t max_states) {
       if (++count[arc->loop[i]] == 2) repeated.push_back(arc->loop[i]);
     if (repeated.empty()) {
       side.loops.push_back(arc->loop);
+      if (!side.labels.empty() || request.label >= 0) side.labels.push_back(request.label >= 0 ? request.label : k);
       return;
     }
     if (attempt >= kMaxRepairs)

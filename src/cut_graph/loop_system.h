@@ -12,6 +12,7 @@ struct Side {
   PeriodMesh pm;
   Index root = -1;
   std::vector<std::vector<Index>> loops;  ///< closed vertex sequences starting at the root
+  std::vector<int> labels;                ///< loop i's label in rotation codes (empty: i)
   std::string name;                       ///< "A" or "B", for messages
 };
 
@@ -35,9 +36,9 @@ void split_chords(Side& side);
 /// loop k leaves, −(k+1) where it returns. Empty without loops.
 std::vector<int> root_rotation(const Side& side);
 
-/// For loop k of a side with rotation `rotation` (of all its loops): the sectors of its ends relative to
-/// loops 0..k-1.
-Sectors sectors_of_loop(const std::vector<int>& rotation, int k);
+/// For loop k of a side with rotation `rotation` (of all its loops): the sectors of its ends relative to the
+/// loops `placed`.
+Sectors sectors_of_loop(const std::vector<int>& rotation, const std::vector<int>& placed, int k);
 
 /// What the next loop must satisfy.
 struct LoopRequest {
@@ -49,6 +50,7 @@ struct LoopRequest {
   /// (it crosses an earlier loop), the shortest such.
   bool free_sectors = true;
   Sectors sectors;
+  int label = -1;  ///< the loop's label in rotation codes (-1: its index)
 };
 
 /// Adds the shortest loop satisfying the request. Refines first (split_chords, and each sector between

@@ -4,7 +4,10 @@
 // reference pairs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
+
+#include "homap/paths.h"
 
 #include "homap/cut_graph.h"
 #include "homap/error.h"
@@ -51,6 +54,45 @@ void check_side(const LoopSystem& side, const HomologyBasis& basis, int g) {
   }
 }
 
+/// Shortest edge path between two vertices (BFS by edge length, tiny hops only).
+Path hop(const Surface& s, Index from, Index to) {
+  if (from == to) return {};
+  if (const Index h = s.find_halfedge(from, to); h >= 0) return {h};
+  // Two original vertices joined through a refined face: via a common neighbour.
+  const Index h0 = s.vertex_halfedge(from);
+  Index h = h0;
+  do {
+    if (const Index g = s.find_halfedge(s.head(h), to); g >= 0) return {h, g};
+    h = s.next_around(h);
+  } while (h != h0);
+  ADD_FAILURE() << "snapped loop vertices " << from << ", " << to << " are not close";
+  return {};
+}
+
+/// The class of each loop read on the ORIGINAL surface, independently of the carried cochains: the refined
+/// loop's vertices snapped to the nearest corner of their original face, consecutive ones joined by short paths.
+MatrixXi classes_on_original(const LoopSystem& side, const Surface& original, const HomologyBasis& basis) {
+  const int n = int(side.loops.size());
+  MatrixXi out(n, n);
+  for (int k = 0; k < n; ++k) {
+    std::vector<Index> snapped;
+    for (Index v : side.loops[k]) {
+      const SurfacePoint p = side.mesh.original_point_of_vertex(v);
+      const double w[3] = {1 - p.u - p.v, p.u, p.v};
+      const Index c = original.F()(p.face, int(std::max_element(w, w + 3) - w));
+      if (snapped.empty() || snapped.back() != c) snapped.push_back(c);
+    }
+    while (snapped.size() > 1 && snapped.back() == snapped.front()) snapped.pop_back();
+    Loop loop;
+    for (std::size_t i = 0; i < snapped.size(); ++i) {
+      const Path piece = hop(original, snapped[i], snapped[(i + 1) % snapped.size()]);
+      loop.insert(loop.end(), piece.begin(), piece.end());
+    }
+    out.col(k) = homology_coordinates(original, basis, loop);
+  }
+  return out;
+}
+
 void check_pair(const CompatibleCutGraphs& c, const Surface& a, const HomologyBasis& ba, const Surface& b,
                 const HomologyBasis& bb, const MatrixXi& m) {
   const int g = a.genus();
@@ -59,6 +101,8 @@ void check_pair(const CompatibleCutGraphs& c, const Surface& a, const HomologyBa
   EXPECT_EQ(c.a.rotation, c.b.rotation);
   EXPECT_EQ(c.a.boundary_word, c.b.boundary_word);
   EXPECT_EQ(c.b.classes, m * c.a.classes);
+  EXPECT_EQ(classes_on_original(c.a, a, ba), c.a.classes);
+  EXPECT_EQ(classes_on_original(c.b, b, bb), c.b.classes);
   // Refined points map back into the original faces at the same positions.
   for (const LoopSystem* side : {&c.a, &c.b}) {
     const Surface& original = side == &c.a ? a : b;

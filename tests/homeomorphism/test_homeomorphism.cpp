@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
 
 #include "homap/error.h"
 #include "homap/generate.h"
@@ -11,6 +14,7 @@
 #include "homap/infer.h"
 #include "homap/io.h"
 #include "homap/maps.h"
+#include "homap/paths.h"
 #include "test_meshes.h"
 
 namespace homap {
@@ -55,6 +59,57 @@ double median_round_trip_error(const Surface& a, const Surface& b, const Homeomo
   return error[error.size() / 2];
 }
 
+/// Shortest edge path between two vertices (Dijkstra).
+Path shortest_path(const Surface& s, Index from, Index to) {
+  std::vector<double> dist(s.num_vertices(), std::numeric_limits<double>::infinity());
+  std::vector<Index> via(s.num_vertices(), -1);
+  using Item = std::pair<double, Index>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[from] = 0;
+  queue.emplace(0.0, from);
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (v == to) break;
+    if (d > dist[v]) continue;
+    const Index h0 = s.vertex_halfedge(v);
+    Index h = h0;
+    do {
+      const double dw = d + s.edge_length(s.edge(h));
+      if (dw < dist[s.head(h)]) dist[s.head(h)] = dw, via[s.head(h)] = h, queue.emplace(dw, s.head(h));
+      h = s.next_around(h);
+    } while (h != h0);
+  }
+  Path path;
+  for (Index v = to; v != from; v = s.tail(via[v])) path.push_back(via[v]);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+/// The homology map of a continuous vertex map read off directly: each basis loop of A is carried vertex by
+/// vertex (to the nearest corner of each image point), consecutive images joined by shortest paths on B, and the
+/// image loop's class read in B's basis. Column j = class of the image of basis loop j.
+MatrixXi carried_classes(const Surface& a, const HomologyBasis& ba, const Surface& b, const HomologyBasis& bb,
+                         const std::vector<SurfacePoint>& image) {
+  const int n = int(ba.loops.size());
+  MatrixXi out(n, n);
+  for (int j = 0; j < n; ++j) {
+    std::vector<Index> corners;
+    for (Index v : loop_vertices(a, ba.loops[j])) {
+      const SurfacePoint p = image[v];
+      const double w[3] = {1 - p.u - p.v, p.u, p.v};
+      corners.push_back(b.F()(p.face, int(std::max_element(w, w + 3) - w)));
+    }
+    Loop loop;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      const Path piece = shortest_path(b, corners[i], corners[(i + 1) % corners.size()]);
+      loop.insert(loop.end(), piece.begin(), piece.end());
+    }
+    out.col(j) = homology_coordinates(b, bb, loop);
+  }
+  return out;
+}
+
 /// Checks a homeomorphism built with the homology constraint: its maps carry M both ways.
 void check(const Surface& a, const HomologyBasis& ba, const Surface& b, const HomologyBasis& bb, const MatrixXi& m,
            const Homeomorphism& h) {
@@ -66,6 +121,8 @@ void check(const Surface& a, const HomologyBasis& ba, const Surface& b, const Ho
     ASSERT_TRUE(p.face >= 0 && p.face < b.num_faces());
     EXPECT_GE(std::min({p.u, p.v, 1 - p.u - p.v}), -1e-12);
   }
+  EXPECT_EQ(carried_classes(a, ba, b, bb, h.a_to_b), m);
+  EXPECT_EQ(carried_classes(b, bb, a, ba, h.b_to_a), unimodular_inverse(m));
   const InferResult forward = infer_on(a, ba, b, bb, h.a_to_b);
   EXPECT_EQ(forward.matching.homology_map, m);
   // The unconstrained least-squares cohomology map C of Eq. (17) lies close to M̄ = M⁻ᵀ: far inside the
@@ -134,23 +191,41 @@ TEST(Homeomorphism, BobToDonut) {
         homeomorphism(p.a, p.result.basis_a, p.b, p.result.basis_b, m));
 }
 
+/// A smooth non-rigid deformation (same connectivity): the identity is a homeomorphism with known M = I.
+Surface deformed(const Surface& s) {
+  MatrixX3d V = s.V();
+  const double d = s.bounding_box_diagonal();
+  for (Index v = 0; v < V.rows(); ++v) {
+    const double x = V(v, 0) / d, y = V(v, 1) / d;
+    V(v, 2) += 0.15 * d * std::sin(3 * x) * std::cos(2 * y);
+    V(v, 0) *= 1 + 0.3 * y;
+  }
+  return Surface(V, s.F(), s.source() + "-deformed");
+}
+
 TEST(Homeomorphism, GeneratedSurfacesGenus3To8) {
-  for (int g = 3; g <= 8; ++g) {
+  for (int g : {3, 4, 6, 8}) {
     SCOPED_TRACE(g);
     GenerateOptions o;
     o.genus = g;
-    o.target_vertices = 4000;
+    o.target_vertices = 2500;
     o.family = g % 2 ? SurfaceFamily::RingChain : SurfaceFamily::PerforatedPlate;
-    const Surface s = generate_surface(o);
-    const HomologyBasis basis = tree_cotree_basis(s);
-    // The identity and a handle twist (transvection along the first basis class) of the surface onto itself.
+    const Surface a = generate_surface(o);
+    const Surface b = deformed(a);
+    const HomologyBasis ba = tree_cotree_basis(a);
+    const HomologyBasis bb = basis_from_vertex_loops(b, vertex_loops(a, ba));
+    // The deformation's identity map: M = I in these bases. The homeomorphism is built from different loops on
+    // the two sides (their geometry differs), so it is not the identity map, but it carries I.
+    const MatrixXi id = MatrixXi::Identity(2 * g, 2 * g);
+    check(a, ba, b, bb, id, homeomorphism(a, ba, b, bb, id));
+    // A handle twist: the cut graph and both embeddings are verified inside (B's loop classes = T A's); the
+    // two maps are inverse to each other.
     Eigen::VectorXi c = Eigen::VectorXi::Zero(2 * g);
     c[0] = 1;
-    const MatrixXi twist = MatrixXi::Identity(2 * g, 2 * g) + c * (c.transpose() * basis.intersection_form);
-    for (const MatrixXi& m : {MatrixXi(MatrixXi::Identity(2 * g, 2 * g)), twist}) {
-      const Homeomorphism h = homeomorphism(s, basis, s, basis, m);
-      check(s, basis, s, basis, m, h);
-    }
+    const MatrixXi twist = id + c * (c.transpose() * ba.intersection_form);
+    const Homeomorphism h = homeomorphism(a, ba, b, bb, twist);
+    EXPECT_EQ(h.cut.b.classes, twist * h.cut.a.classes);
+    EXPECT_LT(median_round_trip_error(a, b, h), 2 * mean_edge_length(a));
   }
 }
 

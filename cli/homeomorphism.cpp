@@ -1,0 +1,171 @@
+// homap homeomorphism result.json A_MESH B_MESH -o OUT_DIR [--no-homology-constraint] [--root-a V] [--root-b V]
+//                     [--vtpm MAP]
+// Compatible cut graphs and a bijective map A <-> B with the inferred homology map (docs/homeomorphism.md).
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "homap/error.h"
+#include "homap/homeomorphism.h"
+#include "homap/io.h"
+#include "homap/result_format.h"
+
+namespace homap::cli {
+namespace {
+
+struct HomeomorphismArgs {
+  std::string result, mesh_a, mesh_b, output, vtpm;
+  Index root_a = -1, root_b = -1;
+  bool no_constraint = false;
+};
+
+HomologyBasis stored_basis(const Surface& s, const std::vector<std::vector<Index>>& loops, const std::string& path,
+                           const char* name) {
+  try {
+    return basis_from_vertex_loops(s, loops);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: \"{}\" does not fit {} (wrong mesh?): {}", path, name, s.source(), e.what()));
+  }
+}
+
+void write_loops(const std::string& path, const LoopSystem& side, const std::string& what) {
+  write_atomically(path, [&](std::ostream& out) {
+    out << fmt::format("# homap homeomorphism: cut loops on {} (the refined mesh), root {}\n", what, side.root);
+    out << "# one closed vertex sequence per loop (0-based, first vertex not repeated)\n";
+    for (std::size_t k = 0; k < side.loops.size(); ++k)
+      out << fmt::format("# loop {}: class {}\n{}\n", k, std::vector<int>(side.classes.col(Index(k)).data(),
+                                                                           side.classes.col(Index(k)).data() + side.classes.rows()),
+                         fmt::join(side.loops[k], " "));
+  });
+}
+
+nlohmann::json matrix(const MatrixXi& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Index i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+int run(const HomeomorphismArgs& args) {
+  namespace fs = std::filesystem;
+  const std::vector<std::string> inputs = {args.result, args.mesh_a, args.mesh_b};
+  if (fs::exists(args.output) && !fs::is_directory(args.output))
+    throw InputError(fmt::format("{}: the output must be a directory", args.output));
+  if (!fs::exists(args.output)) {
+    std::error_code ec;
+    fs::create_directories(args.output, ec);
+    if (ec) throw InputError(fmt::format("{}: cannot create the output directory: {}", args.output, ec.message()));
+  }
+  const auto out = [&](const char* name) { return (fs::path(args.output) / name).string(); };
+  const std::vector<std::string> files = {out("a_to_b.vtpm"), out("b_to_a.vtpm"), out("a_refined.obj"),
+                                          out("b_refined.obj"),  out("loops_a.txt"), out("loops_b.txt"),
+                                          out("homeomorphism.json")};
+  std::vector<std::string> all_inputs = inputs;
+  if (!args.vtpm.empty()) all_inputs.push_back(args.vtpm);
+  for (const auto& f : files) check_output_path(f, all_inputs);
+
+  const nlohmann::json doc = read_json_file(args.result);
+  const Surface a = read_surface(args.mesh_a);
+  const Surface b = read_surface(args.mesh_b);
+  if (a.genus() != b.genus())
+    throw InputError(fmt::format("genus mismatch: A ({}) has genus {}, B ({}) has genus {}", args.mesh_a, a.genus(),
+                                 args.mesh_b, b.genus()));
+  const StoredResult result = parse_result(doc, args.result, a, b);
+  if (result.orientation == Orientation::Reversing)
+    throw InputError(fmt::format("{}: the result is orientation-reversing; the homeomorphism construction needs an "
+                                 "orientation-preserving map (mirror one mesh first)",
+                                 args.result));
+  const HomologyBasis basis_a = stored_basis(a, result.basis_a, args.result, "basis_a");
+  const HomologyBasis basis_b = stored_basis(b, result.basis_b, args.result, "basis_b");
+  const MatrixXi& m = result.homology_map;
+  if (m.transpose() * basis_b.intersection_form * m != basis_a.intersection_form)
+    throw InputError(fmt::format("{}: \"homology_map\" M does not satisfy Mᵀ Ω_B M = Ω_A for the stored bases",
+                                 args.result));
+  if (args.root_a >= a.num_vertices())
+    throw InputError(fmt::format("--root-a {}: {} has {} vertices", args.root_a, args.mesh_a, a.num_vertices()));
+  if (args.root_b >= b.num_vertices())
+    throw InputError(fmt::format("--root-b {}: {} has {} vertices", args.root_b, args.mesh_b, b.num_vertices()));
+
+  HomeomorphismOptions options;
+  options.cut.homology_constraint = !args.no_constraint;
+  options.cut.root_a = args.root_a >= 0 ? args.root_a : default_root(a);
+  options.cut.root_b = args.root_b;
+  if (options.cut.root_b < 0 && !args.vtpm.empty()) {
+    // The root's image under the input map: the corner of its image triangle with the largest coordinate.
+    const SurfacePoint p = read_vtpm(args.vtpm, a, b).image[options.cut.root_a];
+    if (p.face < 0)
+      throw InputError(fmt::format("{}: vertex {} (the root on A) has no image; pass --root-b", args.vtpm,
+                                   options.cut.root_a));
+    const double w[3] = {1 - p.u - p.v, p.u, p.v};
+    options.cut.root_b = b.F()(p.face, int(std::max_element(w, w + 3) - w));
+  }
+  const Homeomorphism h = homeomorphism(a, basis_a, b, basis_b, m, options);
+
+  OutputBatch batch;  // every file or none
+  write_vtpm(out("a_to_b.vtpm"), b, h.a_to_b);
+  write_vtpm(out("b_to_a.vtpm"), a, h.b_to_a);
+  write_mesh(out("a_refined.obj"), h.cut.a.mesh.surface.V(), h.cut.a.mesh.surface.F());
+  write_mesh(out("b_refined.obj"), h.cut.b.mesh.surface.V(), h.cut.b.mesh.surface.F());
+  write_loops(out("loops_a.txt"), h.cut.a, "A");
+  write_loops(out("loops_b.txt"), h.cut.b, "B");
+  nlohmann::json summary;
+  summary["format"] = "homap-homeomorphism";
+  summary["version"] = 1;
+  summary["homology_constraint"] = h.cut.homology_constrained;
+  summary["classes_match"] = h.cut.classes_match;
+  summary["root_a"] = h.cut.a.root;
+  summary["root_b"] = h.cut.b.root;
+  summary["classes_a"] = matrix(h.cut.a.classes);
+  summary["classes_b"] = matrix(h.cut.b.classes);
+  summary["rotation"] = h.cut.a.rotation;
+  summary["boundary_word"] = h.cut.a.boundary_word;
+  summary["vertices_added_a"] = h.cut.a.vertices_added();
+  summary["vertices_added_b"] = h.cut.b.vertices_added();
+  summary["min_area_ratio_a"] = h.embedding_a.min_area_ratio;
+  summary["min_area_ratio_b"] = h.embedding_b.min_area_ratio;
+  summary["seconds"] = {{"cut", h.cut_seconds}, {"embed", h.embed_seconds}, {"locate", h.locate_seconds}};
+  write_atomically(out("homeomorphism.json"), [&](std::ostream& o) { o << summary.dump(2) << "\n"; });
+  batch.commit();
+  if (Log::level > 0) {
+    std::cerr << fmt::format("cut graphs: root {} on A, {} on B; boundary word {}; vertices added A {}, B {}\n",
+                             h.cut.a.root, h.cut.b.root, h.cut.a.boundary_word, h.cut.a.vertices_added(),
+                             h.cut.b.vertices_added());
+    if (!h.cut.classes_match)
+      std::cerr << "note: without the homology constraint B's loops are not in the classes M h (the map's homology "
+                   "map is not M)\n";
+    std::cerr << fmt::format("wrote {}/{{a_to_b.vtpm, b_to_a.vtpm, a_refined.obj, b_refined.obj, loops_a.txt, "
+                             "loops_b.txt, homeomorphism.json}} ({:.2f} s cut, {:.2f} s embed, {:.2f} s locate)\n",
+                             args.output, h.cut_seconds, h.embed_seconds, h.locate_seconds);
+  }
+  return 0;
+}
+
+const Registration registration{Command{
+    "homeomorphism",
+    "A bijective map A <-> B with the inferred homology map (compatible cut graphs + Tutte overlay)",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<HomeomorphismArgs>();
+      sub.add_option("result", args->result, "result.json written by `homap infer`")->required();
+      sub.add_option("mesh_a", args->mesh_a, "mesh A")->required();
+      sub.add_option("mesh_b", args->mesh_b, "mesh B")->required();
+      sub.add_option("-o,--output", args->output, "output directory (created if missing)")->required();
+      sub.add_flag("--no-homology-constraint", args->no_constraint,
+                   "B's loops: shortest in any independent class (the paper's comparison; loses twists)");
+      sub.add_option("--root-a", args->root_a, "root vertex on A (default: closest to the centroid)")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_option("--root-b", args->root_b,
+                     "root vertex on B (default: the root's image under --vtpm, else the closest vertex in space)")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_option("--vtpm", args->vtpm, "the input map A -> B (.vtpm), to place B's root");
+      return [args] { return run(*args); };
+    }}};
+
+}  // namespace
+}  // namespace homap::cli
