@@ -58,19 +58,6 @@ int run(const HomeomorphismArgs& args) {
   const std::vector<std::string> inputs = {args.result, args.mesh_a, args.mesh_b};
   if (fs::exists(args.output) && !fs::is_directory(args.output))
     throw InputError(fmt::format("{}: the output must be a directory", args.output));
-  if (!fs::exists(args.output)) {
-    std::error_code ec;
-    fs::create_directories(args.output, ec);
-    if (ec) throw InputError(fmt::format("{}: cannot create the output directory: {}", args.output, ec.message()));
-  }
-  const auto out = [&](const char* name) { return (fs::path(args.output) / name).string(); };
-  const std::vector<std::string> files = {out("a_to_b.vtpm"), out("b_to_a.vtpm"), out("a_refined.obj"),
-                                          out("b_refined.obj"),  out("loops_a.txt"), out("loops_b.txt"),
-                                          out("homeomorphism.json")};
-  std::vector<std::string> all_inputs = inputs;
-  if (!args.vtpm.empty()) all_inputs.push_back(args.vtpm);
-  for (const auto& f : files) check_output_path(f, all_inputs);
-
   const nlohmann::json doc = read_json_file(args.result);
   const Surface a = read_surface(args.mesh_a);
   const Surface b = read_surface(args.mesh_b);
@@ -92,6 +79,19 @@ int run(const HomeomorphismArgs& args) {
     throw InputError(fmt::format("--root-a {}: {} has {} vertices", args.root_a, args.mesh_a, a.num_vertices()));
   if (args.root_b >= b.num_vertices())
     throw InputError(fmt::format("--root-b {}: {} has {} vertices", args.root_b, args.mesh_b, b.num_vertices()));
+
+  if (!fs::exists(args.output)) {
+    std::error_code ec;
+    fs::create_directories(args.output, ec);
+    if (ec) throw InputError(fmt::format("{}: cannot create the output directory: {}", args.output, ec.message()));
+  }
+  const auto out = [&](const char* name) { return (fs::path(args.output) / name).string(); };
+  const std::vector<std::string> files = {out("a_to_b.vtpm"), out("b_to_a.vtpm"), out("a_refined.obj"),
+                                          out("b_refined.obj"),  out("loops_a.txt"), out("loops_b.txt"),
+                                          out("homeomorphism.json")};
+  std::vector<std::string> all_inputs = inputs;
+  if (!args.vtpm.empty()) all_inputs.push_back(args.vtpm);
+  for (const auto& f : files) check_output_path(f, all_inputs);
 
   HomeomorphismOptions options;
   options.cut.homology_constraint = !args.no_constraint;

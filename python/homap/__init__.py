@@ -21,7 +21,7 @@ from ._result import Result
 __all__ = [
     "Result", "read_mesh", "write_mesh", "generate", "homology_basis", "harmonic_basis", "homology_coordinates",
     "shortest_loop_in_class", "cotan_laplacian", "lumped_mass", "laplacian_eigenbasis", "infer", "degrade", "solve",
-    "benchmark_instance",
+    "benchmark_instance", "homeomorphism",
 ]
 
 _FAMILIES = {"ring-chain": "ring-chain", "ring_chain": "ring-chain", "plate": "plate"}
@@ -152,6 +152,46 @@ def transfer_loops(VA, FA, VB, FB, result, loops_on_a, max_starts=8, max_states=
     max_states = _v.integer(max_states, "max_states", 1)
     images = _homap.transfer_loops(a, basis_a, b, basis_b, M, loops, max_starts, max_states)
     return [_np.array(loop, dtype=_np.int64) for loop in images]
+
+
+def homeomorphism(VA, FA, VB, FB, result, root_a=None, root_b=None, homology_constraint=True):
+    """A bijective map A <-> B with the homology map of ``result`` (as ``homap homeomorphism``,
+    docs/homeomorphism.md): compatible cut graphs, both disks embedded on the same 4g-gon, overlaid.
+
+    ``result``: a Result of ``infer`` (or ``Result.from_json``) for these meshes (orientation preserving).
+    ``root_a`` / ``root_b``: root vertices (default: A's vertex closest to its centroid; B's vertex closest to
+    it in space). ``homology_constraint=False``: the paper's comparison, B's loops in any independent class.
+    Returns a dict: ``a_to_b`` = (face (nA,) int32, bary (nA, 3) float64), every vertex of A as a point of B's
+    ORIGINAL faces (barycentric on the face's corners in file order; the form ``infer(vtpm=...)`` takes);
+    ``b_to_a`` likewise; ``a`` and
+    ``b``: dicts with the refined mesh ``V``, ``F`` (original vertices first, same indices), ``original_face``
+    of each refined face, ``root``, ``loops`` (closed vertex sequences on the refined mesh), ``classes``
+    (2g x 2g, column k = class of loop k), ``rotation``, ``boundary_word``, ``vertices_added``, the disk
+    (``disk_vertex``, ``disk_faces``, ``disk_uv``) and ``min_area_ratio``; ``classes_match`` (B's classes are
+    M A's); ``seconds`` (cut graphs, embeddings, overlay).
+    """
+    a, b = _surface(VA, FA, "A"), _surface(VB, FB, "B")
+    for key in ("basis_a", "basis_b", "homology_map"):
+        if not hasattr(result, key):
+            raise ValueError(f"result: expected a homap Result (from infer or Result.from_json), missing {key!r}")
+    if a.genus != b.genus:
+        raise ValueError(f"genus mismatch: A has genus {a.genus}, B has genus {b.genus}")
+    if getattr(result, "orientation", "preserving") == "reversing":
+        raise ValueError("result: orientation-reversing; the homeomorphism needs an orientation-preserving map")
+    basis_a = _loops(a, result.basis_a, "result.basis_a")
+    basis_b = _loops(b, result.basis_b, "result.basis_b")
+    M = _v.integer_matrix(result.homology_map, "result.homology_map", (len(basis_b), len(basis_a)))
+    ra = -1 if root_a is None else _v.integer(root_a, "root_a", 0)
+    rb = -1 if root_b is None else _v.integer(root_b, "root_b", 0)
+    if ra >= a.num_vertices:
+        raise ValueError(f"root_a: vertex {ra} out of range (A has {a.num_vertices} vertices)")
+    if rb >= b.num_vertices:
+        raise ValueError(f"root_b: vertex {rb} out of range (B has {b.num_vertices} vertices)")
+    out = _homap.homeomorphism(a, basis_a, b, basis_b, M, ra, rb, bool(homology_constraint))
+    for side in ("a", "b"):
+        d = out[side]
+        d["loops"] = [_np.array(loop, dtype=_np.int64) for loop in d["loops"]]
+    return out
 
 
 # ---- Operators --------------------------------------------------------------------------------------------------

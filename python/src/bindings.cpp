@@ -16,6 +16,7 @@
 #include "homap/error.h"
 #include "homap/generate.h"
 #include "homap/harmonic.h"
+#include "homap/homeomorphism.h"
 #include "homap/homology.h"
 #include "homap/infer.h"
 #include "homap/io.h"
@@ -189,6 +190,60 @@ PYBIND11_MODULE(_homap, m) {
         return out;
       },
       py::call_guard<py::gil_scoped_release>());
+
+  m.def(
+      "homeomorphism",
+      [](const Surface& a, const VertexLoops& basis_a, const Surface& b, const VertexLoops& basis_b,
+         const MatrixXi& homology_map, Index root_a, Index root_b, bool constrained) {
+        HomeomorphismOptions options;
+        options.cut.root_a = root_a;
+        options.cut.root_b = root_b;
+        options.cut.homology_constraint = constrained;
+        Homeomorphism h = [&] {
+          py::gil_scoped_release release;
+          return homeomorphism(a, basis_from_vertex_loops(a, basis_a), b, basis_from_vertex_loops(b, basis_b),
+                               homology_map, options);
+        }();
+        auto points = [](const std::vector<SurfacePoint>& p) {
+          VectorXi face(Index(p.size()));
+          MatrixX3d bary(Index(p.size()), 3);
+          for (std::size_t i = 0; i < p.size(); ++i)
+            face[Index(i)] = p[i].face, bary.row(Index(i)) << 1 - p[i].u - p[i].v, p[i].u, p[i].v;
+          return py::make_tuple(face, bary);
+        };
+        auto side = [](const LoopSystem& s, const DiskEmbedding& e) {
+          py::dict d;
+          d["V"] = s.mesh.surface.V();
+          d["F"] = s.mesh.surface.F();
+          d["root"] = s.root;
+          d["loops"] = s.loops;
+          d["classes"] = s.classes;
+          d["rotation"] = s.rotation;
+          d["boundary_word"] = s.boundary_word;
+          d["vertices_added"] = s.vertices_added();
+          VectorXi original_face(Index(s.mesh.original_face.size()));
+          for (std::size_t f = 0; f < s.mesh.original_face.size(); ++f) original_face[Index(f)] = s.mesh.original_face[f];
+          d["original_face"] = original_face;
+          VectorXi disk_vertex(Index(e.disk.vertex.size()));
+          for (std::size_t i = 0; i < e.disk.vertex.size(); ++i) disk_vertex[Index(i)] = e.disk.vertex[i];
+          MatrixX3i disk_faces(Index(e.disk.faces.size()), 3);
+          for (std::size_t f = 0; f < e.disk.faces.size(); ++f)
+            for (int k = 0; k < 3; ++k) disk_faces(Index(f), k) = e.disk.faces[f][k];
+          d["disk_vertex"] = disk_vertex;
+          d["disk_faces"] = disk_faces;
+          d["disk_uv"] = e.uv;
+          d["min_area_ratio"] = e.min_area_ratio;
+          return d;
+        };
+        py::dict out;
+        out["a_to_b"] = points(h.a_to_b);
+        out["b_to_a"] = points(h.b_to_a);
+        out["a"] = side(h.cut.a, h.embedding_a);
+        out["b"] = side(h.cut.b, h.embedding_b);
+        out["classes_match"] = h.cut.classes_match;
+        out["seconds"] = py::make_tuple(h.cut_seconds, h.embed_seconds, h.locate_seconds);
+        return out;
+      });
 
   // ---- Input maps (each keeps both surfaces alive) --------------------------------------------------------------
   py::class_<InputMap>(m, "InputMap");

@@ -1,0 +1,45 @@
+"""homap.homeomorphism: arrays, the produced map re-infers M, the plain construction's flag, bad input."""
+import numpy as np
+import pytest
+
+import homap
+
+
+@pytest.fixture(scope="module")
+def pair():
+    V, F = homap.generate(2, 3000)
+    W = V.copy()
+    d = np.linalg.norm(V.max(0) - V.min(0))
+    W[:, 2] += 0.15 * d * np.sin(3 * V[:, 0] / d) * np.cos(2 * V[:, 1] / d)
+    W[:, 0] *= 1 + 0.3 * V[:, 1] / d
+    result = homap.infer(V, F, W, F, v2v=np.arange(len(V)))
+    return V, F, W, result
+
+
+def test_arrays_and_reinference(pair):
+    V, F, W, result = pair
+    h = homap.homeomorphism(V, F, W, F, result)
+    face, bary = h["a_to_b"]
+    assert face.shape == (len(V),) and bary.shape == (len(V), 3)
+    assert face.min() >= 0 and face.max() < len(F)
+    assert (bary >= -1e-12).all() and np.allclose(bary.sum(1), 1)
+    a = h["a"]
+    assert np.array_equal(a["V"][: len(V)], V), "original vertices keep their indices and positions"
+    assert len(a["loops"]) == 4 and all(loop[0] == a["root"] for loop in a["loops"])
+    assert h["classes_match"]
+    assert np.array_equal(h["b"]["classes"], np.asarray(result.homology_map) @ a["classes"])
+    again = homap.infer(V, F, W, F, vtpm=h["a_to_b"], loops_a=result.basis_a, loops_b=result.basis_b)
+    assert np.array_equal(again.homology_map, result.homology_map)
+
+
+def test_bad_input(pair):
+    V, F, W, result = pair
+    T, G = homap.generate(1, 1000)
+    with pytest.raises(ValueError, match="genus"):
+        homap.homeomorphism(V, F, T, G, result)
+    with pytest.raises(ValueError, match="root_a"):
+        homap.homeomorphism(V, F, W, F, result, root_a=len(V))
+    with pytest.raises(ValueError, match="root_b"):
+        homap.homeomorphism(V, F, W, F, result, root_b=-1)
+    with pytest.raises(ValueError, match="Result"):
+        homap.homeomorphism(V, F, W, F, {"homology_map": [[1]]})
