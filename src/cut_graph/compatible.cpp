@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <random>
 
 #include "cut_graph/loop_system.h"
 #include "homap/error.h"
@@ -12,6 +13,8 @@ namespace homap {
 namespace {
 
 using cut_detail::Side;
+
+constexpr int kReorderings = 6;
 
 /// Checks one side's loops (simple, meeting only at the root), cuts it and reads the boundary word.
 LoopSystem finish_side(Side& side, const PeriodCochains& cochains) {
@@ -107,36 +110,46 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
   Side side_b{cut_detail::period_mesh(b, cochains_b), root_b, {}, {}, "B"};
   // B's loops are placed in A's order where possible. A loop whose shortest representative cannot be made
   // simple on the current cut surface is deferred, and the next one tried: the later cut surface is more
-  // constrained, which often leaves only simple routes.
-  std::vector<int> placed, pending(2 * g);
-  std::iota(pending.begin(), pending.end(), 0);
-  side_b.labels.reserve(2 * g);
-  while (!pending.empty()) {
-    std::string failures;
-    bool done = false;
-    for (std::size_t i = 0; i < pending.size() && !done; ++i) {
-      const int k = pending[i];
-      cut_detail::LoopRequest request;
-      if (options.homology_constraint) request.periods = cochains_b.periods_of_class(m * system_a.classes.col(k));
-      request.free_sectors = false;
-      request.sectors = cut_detail::sectors_of_loop(system_a.rotation, placed, k);
-      request.label = k;
-      Side trial = side_b;
-      try {
-        cut_detail::add_loop(trial, request, options.max_states);
-      } catch (const NumericalError& e) {
-        failures += fmt::format("\n  {}", e.what());
-        continue;
+  // constrained, which often leaves only simple routes. When no remaining loop can be placed, B starts over with
+  // the loops in another order (a few fixed shuffles).
+  const Side fresh_b = side_b;
+  std::string failures;
+  bool complete = false;
+  std::mt19937 shuffle(17);
+  for (int round = 0; round <= kReorderings && !complete; ++round) {
+    side_b = fresh_b;
+    std::vector<int> placed, pending(2 * g);
+    std::iota(pending.begin(), pending.end(), 0);
+    if (round > 0) std::shuffle(pending.begin(), pending.end(), shuffle);
+    while (!pending.empty()) {
+      bool done = false;
+      for (std::size_t i = 0; i < pending.size() && !done; ++i) {
+        const int k = pending[i];
+        cut_detail::LoopRequest request;
+        if (options.homology_constraint) request.periods = cochains_b.periods_of_class(m * system_a.classes.col(k));
+        request.free_sectors = false;
+        request.sectors = cut_detail::sectors_of_loop(system_a.rotation, placed, k);
+        request.label = k;
+        Side trial = side_b;
+        try {
+          cut_detail::add_loop(trial, request, options.max_states);
+        } catch (const NumericalError& e) {
+          if (round == 0) failures += fmt::format("\n  {}", e.what());
+          continue;
+        }
+        side_b = std::move(trial);
+        placed.push_back(k);
+        pending.erase(pending.begin() + std::ptrdiff_t(i));
+        done = true;
       }
-      side_b = std::move(trial);
-      placed.push_back(k);
-      pending.erase(pending.begin() + std::ptrdiff_t(i));
-      done = true;
+      if (!done) break;
     }
-    if (!done)
-      throw NumericalError(fmt::format("cut graph on B ({}): none of the remaining loops {} can be placed:{}",
-                                       b.source(), pending, failures));
+    complete = pending.empty();
   }
+  if (!complete)
+    throw NumericalError(fmt::format("cut graph on B ({}): the loops cannot all be placed as simple loops (A's order "
+                                     "and {} other orders tried); in A's order:{}",
+                                     b.source(), kReorderings, failures));
   // Back to A's labels.
   std::vector<std::vector<Index>> ordered(2 * g);
   for (int i = 0; i < 2 * g; ++i) ordered[side_b.labels[i]] = side_b.loops[i];

@@ -159,7 +159,7 @@ void add_loop(Side& side, const LoopRequest& request, std::size_t max_states) {
     q.free_class = free_class;
     q.independent_of = earlier;
     q.max_states = max_states;
-    q.what = fmt::format("cut graph on {} ({}), loop {}", side.name, s.source(), k);
+    q.what = fmt::format("cut graph on {} ({}), loop {}", side.name, s.source(), request.label >= 0 ? request.label : k);
     std::vector<Index> all;
     for (std::size_t i = 0; i < star.spokes.size(); ++i)
       if (star.code[i] == 0) all.push_back(star.spokes[i]);

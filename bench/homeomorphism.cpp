@@ -1,0 +1,101 @@
+// Compatible cut graphs + homeomorphism A <-> B (docs/homeomorphism.md). Plain program:
+//   bench_homeomorphism [--runs N]
+// For each case: M is inferred first (not timed), then homeomorphism() is timed (wall clock, median of N runs;
+// the stage split is from the median run). Prints one Markdown table row per case, with the vertices the
+// refinement added on each side.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "homap/generate.h"
+#include "homap/homeomorphism.h"
+#include "homap/infer.h"
+#include "homap/io.h"
+#include "homap/maps.h"
+
+namespace {
+
+using namespace homap;
+
+Surface deformed(const Surface& s) {
+  MatrixX3d V = s.V();
+  const double d = s.bounding_box_diagonal();
+  for (Index v = 0; v < V.rows(); ++v) {
+    const double x = V(v, 0) / d, y = V(v, 1) / d;
+    V(v, 2) += 0.15 * d * std::sin(3 * x) * std::cos(2 * y);
+    V(v, 0) *= 1 + 0.3 * y;
+  }
+  return Surface(V, s.F(), s.source() + "-deformed");
+}
+
+void run_case(const std::string& name, const Surface& a, const HomologyBasis& ba, const Surface& b,
+              const HomologyBasis& bb, const MatrixXi& m, int runs) {
+  std::vector<std::pair<double, Homeomorphism>> results;
+  for (int r = 0; r < runs; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Homeomorphism h = homeomorphism(a, ba, b, bb, m);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    results.emplace_back(s, std::move(h));
+  }
+  std::sort(results.begin(), results.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  const auto& [seconds, h] = results[results.size() / 2];
+  std::printf("| %s | %d | %d / %d | %.3f | %.3f | %.3f | %.3f | %d / %d | %.1e / %.1e |\n", name.c_str(), a.genus(),
+              a.num_vertices(), b.num_vertices(), h.cut_seconds, h.embed_seconds, h.locate_seconds, seconds,
+              int(h.cut.a.vertices_added()), int(h.cut.b.vertices_added()), h.embedding_a.min_area_ratio,
+              h.embedding_b.min_area_ratio);
+  std::fflush(stdout);
+}
+
+void reference(const std::string& name, const std::string& fa, const std::string& fb, const std::string& map,
+               int runs) {
+  const std::string dir = std::string(HOMAP_SHARED_DATA) + "/reference/";
+  const Surface a = read_surface(dir + fa), b = read_surface(dir + fb);
+  std::unique_ptr<InputMap> input =
+      map.empty() ? projection_map(a, b) : vtpm_map(a, b, dir + map);
+  const InferResult r = infer_homology_map(a, b, *input);
+  run_case(name, a, r.basis_a, b, r.basis_b, r.matching.homology_map, runs);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 3;
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+  std::printf("| case | g | vertices A / B | cut graphs s | embeddings s | overlay s | total s | added A / B | min area A / B |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  try {
+    reference("double torus id", "double_torus_round_iso.obj", "double_torus_blocky.obj",
+              "double_torus_round_iso_on_blocky_id.vtpm", runs);
+    reference("double torus handle twist", "double_torus_round_iso.obj", "double_torus_blocky.obj",
+              "double_torus_round_iso_on_blocky_handle_twist.vtpm", runs);
+    reference("komainu (projection map)", "komainu_a_25k.obj", "komainu_b_31k.obj", "", runs);
+  } catch (const std::exception& e) {
+    std::printf("| reference pairs | error: %s |\n", e.what());
+  }
+  for (int g : {8}) {
+    GenerateOptions o;
+    o.genus = g;
+    o.target_vertices = 100000;
+    const Surface a = generate_surface(o), b = deformed(a);
+    const HomologyBasis ba = tree_cotree_basis(a);
+    std::vector<std::vector<Index>> loops;
+    for (const Loop& l : ba.loops) loops.push_back(loop_vertices(a, l));
+    const HomologyBasis bb = basis_from_vertex_loops(b, loops);
+    const MatrixXi id = MatrixXi::Identity(2 * g, 2 * g);
+    try {
+      run_case("generated ring chain, deformed copy, M = I", a, ba, b, bb, id, runs);
+      Eigen::VectorXi c = Eigen::VectorXi::Zero(2 * g);
+      c[0] = 1;
+      run_case("generated ring chain, deformed copy, handle twist", a, ba, b, bb,
+               id + c * (c.transpose() * ba.intersection_form), runs);
+    } catch (const std::exception& e) {
+      std::printf("| generated genus %d | error: %s |\n", g, e.what());
+    }
+  }
+  return 0;
+}
