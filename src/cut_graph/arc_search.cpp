@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "homap/error.h"
+#include "paths/covering_search.h"
 
 namespace homap::cut_detail {
 namespace {
@@ -45,28 +46,6 @@ class Periods {
   std::unordered_map<std::vector<int>, int, VectorHash> ids_;
 };
 
-std::vector<double> distances_from(const Surface& s, Index source) {
-  std::vector<double> dist(s.num_vertices(), std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, Index>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[source] = 0;
-  queue.emplace(0.0, source);
-  while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > dist[v]) continue;
-    const Index h0 = s.vertex_halfedge(v);
-    Index h = h0;
-    do {
-      const Index w = s.head(h);
-      const double dw = d + s.edge_length(s.edge(h));
-      if (dw < dist[w]) dist[w] = dw, queue.emplace(dw, w);
-      h = s.next_around(h);
-    } while (h != h0);
-  }
-  return dist;
-}
-
 /// Tests vectors for linear independence of a fixed set (Gram–Schmidt on small integer vectors: exact enough,
 /// the entries are tiny integers).
 class IndependenceTest {
@@ -92,7 +71,7 @@ class IndependenceTest {
 std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
   const Surface& s = m.surface();
   const int n = int(m.eta.cols());
-  const std::vector<double> to_root = distances_from(s, q.root);
+  const std::vector<double> to_root = detail::surface_distances(s, detail::SurfaceGraph(s), q.root);
   std::vector<char> may_return(s.num_vertices(), 0);
   for (Index v : q.in_spokes) may_return[v] = 1;
   std::vector<char> edge_active(s.num_edges(), 0);
