@@ -72,10 +72,12 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
   const Surface& s = m.surface();
   const int n = int(m.eta.cols());
   const std::vector<double> to_root = detail::surface_distances(s, detail::SurfaceGraph(s), q.root);
-  std::vector<char> may_return(s.num_vertices(), 0);
-  for (Index v : q.in_spokes) may_return[v] = 1;
+  const bool labelled = !q.out_labels.empty();
+  std::vector<int> may_return(s.num_vertices(), 0);  // 1 + the spoke's label (0: may not return)
+  for (std::size_t i = 0; i < q.in_spokes.size(); ++i) may_return[q.in_spokes[i]] = 1 + (labelled ? q.in_labels[i] : 0);
   std::vector<char> edge_active(s.num_edges(), 0);
-  for (Index e = 0; e < s.num_edges(); ++e) edge_active[e] = !m.eta.row(e).isZero();
+  std::vector<double> length(s.num_edges());
+  for (Index e = 0; e < s.num_edges(); ++e) edge_active[e] = !m.eta.row(e).isZero(), length[e] = s.edge_length(e);
 
   Periods periods(n);
   const int zero = periods.intern(std::vector<int>(n, 0));
@@ -95,22 +97,31 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
   std::vector<double> dist;
   std::vector<std::int32_t> parent;
   std::vector<char> settled;
+  std::vector<int> label;
   std::unordered_map<std::uint64_t, std::int32_t> index;
-  index.reserve(1 << 16);
+  index.reserve(std::size_t(s.num_vertices()) * 2);
   auto key = [&](Index v, int p) { return std::uint64_t(p) * std::uint64_t(s.num_vertices()) + std::uint64_t(v); };
   using Item = std::pair<double, std::int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  auto reach = [&](Index w, int p, double d, std::int32_t from) {
-    auto [it, inserted] = index.try_emplace(key(w, p), std::int32_t(vertex.size()));
-    if (inserted) {
+  auto reach = [&](Index w, int p, double d, std::int32_t from, int l) {
+    std::uint64_t k = key(w, p);
+    auto it = index.find(k);
+    if (it != index.end() && label[it->second] != l) {  // a second label for this state (labelled searches)
+      k |= std::uint64_t(1) << 63;
+      it = index.find(k);
+      if (it == index.end() && !labelled) return;
+    }
+    if (it == index.end()) {
       if (vertex.size() >= q.max_states)
         throw NumericalError(fmt::format(
             "{}: the homology-cover search exceeded its budget of {} states (surface '{}', {} vertices)", q.what,
             q.max_states, s.source(), s.num_vertices()));
+      it = index.emplace(k, std::int32_t(vertex.size())).first;
       vertex.push_back(w), period.push_back(p), dist.push_back(d), parent.push_back(from), settled.push_back(0);
+      label.push_back(l);
     } else {
       const std::int32_t u = it->second;
-      if (settled[u] || d >= dist[u]) return;
+      if (label[u] != l || settled[u] || d >= dist[u]) return;  // a third label is dropped
       dist[u] = d, parent[u] = from;
     }
     queue.emplace(d + to_root[w], it->second);
@@ -121,10 +132,11 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
     return periods.step(p, delta.data());
   };
 
-  for (Index w : q.out_spokes) {
+  for (std::size_t i = 0; i < q.out_spokes.size(); ++i) {
+    const Index w = q.out_spokes[i];
     const Index h = s.find_halfedge(q.root, w);
     if (h < 0 || q.blocked[w]) continue;
-    reach(w, periods_after(zero, h), s.edge_length(s.edge(h)), -1);
+    reach(w, periods_after(zero, h), s.edge_length(s.edge(h)), -1, labelled ? q.out_labels[i] : 0);
   }
   double best = std::numeric_limits<double>::infinity();
   std::int32_t best_state = -1;
@@ -142,14 +154,14 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
     do {
       const Index w = s.head(h);
       if (w == q.root) {
-        if (may_return[v] && parent[id] >= 0) {
+        if (may_return[v] && parent[id] >= 0 && (!labelled || may_return[v] - 1 != label[id])) {
           const int closed = periods_after(p, h);
           const bool ok = accept(closed);
-          const double length = d + s.edge_length(s.edge(h));
-          if (ok && length < best) best = length, best_state = id;
+          const double total = d + length[s.edge(h)];
+          if (ok && total < best) best = total, best_state = id;
         }
       } else if (!q.blocked[w]) {
-        reach(w, periods_after(p, h), d + s.edge_length(s.edge(h)), id);
+        reach(w, periods_after(p, h), d + length[s.edge(h)], id, label[id]);
       }
       h = s.next_around(h);
     } while (h != h0);

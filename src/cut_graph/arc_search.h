@@ -12,6 +12,10 @@ namespace homap::cut_detail {
 struct ArcQuery {
   Index root = -1;
   std::vector<Index> out_spokes, in_spokes;  ///< neighbours of the root the arc may leave to / return from
+  /// Optional sector labels of the spokes (parallel to out_spokes / in_spokes): the arc must return through a
+  /// spoke whose label differs from the one it left by. Each (vertex, periods) state then keeps the first two
+  /// labels that reach it (enough for the constraint; the result can be slightly longer than the optimum).
+  std::vector<int> out_labels, in_labels;
   std::vector<char> blocked;                 ///< vertices the arc may not pass through (the root included)
   Eigen::VectorXi target;                    ///< periods of the closed loop, unless free_class
   /// Accept any loop whose periods are linearly independent of `independent_of` (no target).

@@ -130,7 +130,7 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
         request.free_sectors = false;
         request.sectors = cut_detail::sectors_of_loop(system_a.rotation, placed, k);
         request.label = k;
-        Side trial = side_b;
+        Side trial = side_b;  // a failed attempt's repairs are discarded
         try {
           cut_detail::add_loop(trial, request, options.max_states);
         } catch (const NumericalError& e) {

@@ -80,8 +80,12 @@ void split_chords(Side& side) {
   const Surface& s = side.pm.surface();
   const std::vector<char> on = cut_vertices(side), cut = cut_edges(side);
   std::vector<char> split(s.num_edges(), 0);
-  for (Index e = 0; e < s.num_edges(); ++e) split[e] = !cut[e] && on[s.E()(e, 0)] && on[s.E()(e, 1)];
-  side.pm = split_edges(side.pm, split);
+  bool any = false;
+  for (Index e = 0; e < s.num_edges(); ++e) {
+    split[e] = !cut[e] && on[s.E()(e, 0)] && on[s.E()(e, 1)];
+    any = any || split[e];
+  }
+  if (any) side.pm = split_edges(side.pm, split);
 }
 
 std::vector<int> root_rotation(const Side& side) {
@@ -146,7 +150,6 @@ void add_loop(Side& side, const LoopRequest& request, std::size_t max_states) {
   // slit or puncture of the cut surface, so the class and the sectors stay realizable) and the edges around
   // them are split, which opens corridors on both sides.
   std::vector<char> avoided(side.pm.surface().num_vertices(), 0);
-  int free_out_after = 0;  // free sectors: the end the chosen sector follows
   for (int attempt = 0;; ++attempt) {
     const Surface& s = side.pm.surface();
     const Star star = root_star(side);
@@ -163,30 +166,25 @@ void add_loop(Side& side, const LoopRequest& request, std::size_t max_states) {
     std::vector<Index> all;
     for (std::size_t i = 0; i < star.spokes.size(); ++i)
       if (star.code[i] == 0) all.push_back(star.spokes[i]);
-    auto except = [&](const std::vector<Index>& g) {
-      std::vector<Index> rest;
-      for (Index v : all)
-        if (std::find(g.begin(), g.end(), v) == g.end()) rest.push_back(v);
-      return rest;
-    };
     if (k == 0) {
       q.out_spokes = q.in_spokes = all;
     } else if (request.free_sectors) {
-      if (free_out_after == 0) {
-        // Choose the sector to leave from: the one whose shortest loop (ending in another sector) is shortest.
-        double best = std::numeric_limits<double>::infinity();
-        for (int c : star.code) {
-          if (c == 0) continue;
-          ArcQuery trial = q;
-          trial.out_spokes = gap(star, c);
-          trial.in_spokes = except(trial.out_spokes);
-          if (const auto arc = shortest_arc(side.pm, trial); arc && arc->length < best) best = arc->length, free_out_after = c;
+      // Any sector, but the loop must return in another one than it left from: spokes labelled by sector.
+      int sector = 0;
+      const std::size_t d = star.spokes.size();
+      const std::size_t first = std::size_t(std::find_if(star.code.begin(), star.code.end(), [](int c) { return c != 0; }) -
+                                            star.code.begin());
+      for (std::size_t j = 0; j < d; ++j) {
+        const std::size_t i = (first + j) % d;
+        if (star.code[i] != 0) {
+          ++sector;
+          continue;
         }
-        if (free_out_after == 0)
-          throw NumericalError(fmt::format("{}: no loop avoids the earlier loops", q.what));
+        q.out_spokes.push_back(star.spokes[i]);
+        q.out_labels.push_back(sector);
       }
-      q.out_spokes = gap(star, free_out_after);
-      q.in_spokes = except(q.out_spokes);
+      q.in_spokes = q.out_spokes;
+      q.in_labels = q.out_labels;
     } else if (request.sectors.out_after != request.sectors.in_after) {
       q.out_spokes = gap(star, request.sectors.out_after);
       q.in_spokes = gap(star, request.sectors.in_after);
