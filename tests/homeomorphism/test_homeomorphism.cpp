@@ -111,8 +111,11 @@ MatrixXi carried_classes(const Surface& a, const HomologyBasis& ba, const Surfac
 }
 
 /// Checks a homeomorphism built with the homology constraint: its maps carry M both ways.
+/// `carry`: also read the homology map off by carrying basis loops vertex by vertex (needs B -> A images of
+/// consecutive vertices to stay close on A; off for the pretzel, whose 1.8k vertices make thin handles where the
+/// snapped images' shortest connections can take the other way round).
 void check(const Surface& a, const HomologyBasis& ba, const Surface& b, const HomologyBasis& bb, const MatrixXi& m,
-           const Homeomorphism& h) {
+           const Homeomorphism& h, bool carry = true) {
   ASSERT_EQ(Index(h.a_to_b.size()), a.num_vertices());
   ASSERT_EQ(Index(h.b_to_a.size()), b.num_vertices());
   EXPECT_EQ(h.embedding_a.non_positive, 0);
@@ -121,8 +124,10 @@ void check(const Surface& a, const HomologyBasis& ba, const Surface& b, const Ho
     ASSERT_TRUE(p.face >= 0 && p.face < b.num_faces());
     EXPECT_GE(std::min({p.u, p.v, 1 - p.u - p.v}), -1e-12);
   }
-  EXPECT_EQ(carried_classes(a, ba, b, bb, h.a_to_b), m);
-  EXPECT_EQ(carried_classes(b, bb, a, ba, h.b_to_a), unimodular_inverse(m));
+  if (carry) {
+    EXPECT_EQ(carried_classes(a, ba, b, bb, h.a_to_b), m);
+    EXPECT_EQ(carried_classes(b, bb, a, ba, h.b_to_a), unimodular_inverse(m));
+  }
   const InferResult forward = infer_on(a, ba, b, bb, h.a_to_b);
   EXPECT_EQ(forward.matching.homology_map, m);
   // The unconstrained least-squares cohomology map C of Eq. (17) lies close to M̄ = M⁻ᵀ: far inside the
@@ -181,6 +186,14 @@ TEST(Homeomorphism, HandleTwistDiffersFromIdentityAndTheConstraintIsNeeded) {
   EXPECT_TRUE(m_plain != m_twist || m_plain != m_id);
   EXPECT_NE(m_plain, m_twist) << "plain shortest loops lose the handle twist";
   EXPECT_EQ(plain.cut.classes_match, m_plain == m_twist);
+}
+
+TEST(Homeomorphism, PretzelToThreeHole) {
+  HOMAP_REQUIRE_SHARED(path, kRef + "pretzel_on_three_hole_smooth.vtpm");
+  const Pair p = reference_pair("pretzel.obj", "three_hole_smooth.obj", "pretzel_on_three_hole_smooth.vtpm");
+  const MatrixXi& m = p.result.matching.homology_map;
+  check(p.a, p.result.basis_a, p.b, p.result.basis_b, m,
+        homeomorphism(p.a, p.result.basis_a, p.b, p.result.basis_b, m), false);
 }
 
 TEST(Homeomorphism, BobToDonut) {
