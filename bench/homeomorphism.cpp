@@ -16,21 +16,13 @@
 #include "homap/infer.h"
 #include "homap/io.h"
 #include "homap/maps.h"
+#include "../tests/test_meshes.h"
 
 namespace {
 
 using namespace homap;
 
-Surface deformed(const Surface& s) {
-  MatrixX3d V = s.V();
-  const double d = s.bounding_box_diagonal();
-  for (Index v = 0; v < V.rows(); ++v) {
-    const double x = V(v, 0) / d, y = V(v, 1) / d;
-    V(v, 2) += 0.15 * d * std::sin(3 * x) * std::cos(2 * y);
-    V(v, 0) *= 1 + 0.3 * y;
-  }
-  return Surface(V, s.F(), s.source() + "-deformed");
-}
+using test::deformed;
 
 void run_case(const std::string& name, const Surface& a, const HomologyBasis& ba, const Surface& b,
               const HomologyBasis& bb, const MatrixXi& m, int runs) {

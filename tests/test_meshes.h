@@ -30,6 +30,18 @@ inline Surface grid_torus(int nu = 24, int nv = 12, double R = 2.0, double r = 0
   return Surface(V, F, "grid_torus");
 }
 
+/// A smooth non-rigid deformation of s (same connectivity): the identity is a homeomorphism with known M = I.
+inline Surface deformed(const Surface& s) {
+  MatrixX3d V = s.V();
+  const double d = s.bounding_box_diagonal();
+  for (Index v = 0; v < V.rows(); ++v) {
+    const double x = V(v, 0) / d, y = V(v, 1) / d;
+    V(v, 2) += 0.15 * d * std::sin(3 * x) * std::cos(2 * y);
+    V(v, 0) *= 1 + 0.3 * y;
+  }
+  return Surface(V, s.F(), s.source() + "-deformed");
+}
+
 /// Path of a shared-data file, or "" when ../shared/data is absent (tests then GTEST_SKIP with a message).
 inline std::string shared_data(const std::string& relative) {
 #ifdef HOMAP_SHARED_DATA

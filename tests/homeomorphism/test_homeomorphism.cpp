@@ -204,17 +204,7 @@ TEST(Homeomorphism, BobToDonut) {
         homeomorphism(p.a, p.result.basis_a, p.b, p.result.basis_b, m));
 }
 
-/// A smooth non-rigid deformation (same connectivity): the identity is a homeomorphism with known M = I.
-Surface deformed(const Surface& s) {
-  MatrixX3d V = s.V();
-  const double d = s.bounding_box_diagonal();
-  for (Index v = 0; v < V.rows(); ++v) {
-    const double x = V(v, 0) / d, y = V(v, 1) / d;
-    V(v, 2) += 0.15 * d * std::sin(3 * x) * std::cos(2 * y);
-    V(v, 0) *= 1 + 0.3 * y;
-  }
-  return Surface(V, s.F(), s.source() + "-deformed");
-}
+using test::deformed;
 
 TEST(Homeomorphism, GeneratedSurfacesGenus3To8) {
   for (int g : {3, 4, 6, 8}) {
