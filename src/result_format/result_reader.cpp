@@ -84,6 +84,24 @@ void check_orientation_evidence(const json& e, size_t n, const std::string& wher
     int_matrix(e["other_cohomology_map"], n, where + ".other_cohomology_map");
 }
 
+/// "meshes": {"a"|"b": {"vertices": int, "faces": int}}; with the meshes given, their sizes must match.
+void check_meshes(const json& m, const std::string& where, const Surface* a, const Surface* b) {
+  for (const char* side : {"a", "b"}) {
+    const bool valid = m.is_object() && m.contains(side) && m[side].is_object() &&
+                       m[side].contains("vertices") && m[side]["vertices"].is_number_integer() &&
+                       m[side].contains("faces") && m[side]["faces"].is_number_integer();
+    if (!valid)
+      throw InputError(where + ": expected {\"a\": {\"vertices\": int, \"faces\": int}, \"b\": {...}}");
+    const Surface* s = side[0] == 'a' ? a : b;
+    const long long vertices = m[side]["vertices"].get<long long>(), faces = m[side]["faces"].get<long long>();
+    if (s && (vertices != s->num_vertices() || faces != s->num_faces()))
+      throw InputError(fmt::format("{}: the result was computed for a mesh {} with {} vertices and {} faces, but {} "
+                                   "has {} vertices and {} faces (are these the meshes the result was computed on?)",
+                                   where, side[0] == 'a' ? "A" : "B", vertices, faces, s->source(),
+                                   s->num_vertices(), s->num_faces()));
+  }
+}
+
 StoredResult parse(const json& r, const std::string& src, const Surface* a, const Surface* b) {
   if (!r.is_object()) throw InputError(src + ": expected a JSON object (the result of homap infer)");
   format_detail::check_format(r, kResultFormat, src);
@@ -106,6 +124,7 @@ StoredResult parse(const json& r, const std::string& src, const Surface* a, cons
       throw InputError(src + ": genus " + std::to_string(out.genus) + " but " + (s == a ? "A" : "B") + " (" +
                        s->source() + ") has genus " + std::to_string(s->genus()) +
                        " (are these the meshes the result was computed on?)");
+  if (r.contains("meshes")) check_meshes(r["meshes"], key_path(src, "meshes"), a, b);
   const size_t n = 2 * size_t(out.genus);
   out.homology_map = int_matrix(r["homology_map"], n, key_path(src, "homology_map"));
   if (r.contains("cohomology_map")) out.cohomology_map = int_matrix(r["cohomology_map"], n, key_path(src, "cohomology_map"));

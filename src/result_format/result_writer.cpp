@@ -23,6 +23,9 @@ std::string result_json(const InferResult& r, const Surface& a, const Surface& b
   j["format"] = std::string(kResultFormat);
   j["version"] = kFormatVersion;
   j["genus"] = r.genus;
+  // The meshes' sizes, so that a tool applying the result to other meshes is told so (docs/result-format.md).
+  j["meshes"] = {{"a", {{"vertices", a.num_vertices()}, {"faces", a.num_faces()}}},
+                 {"b", {{"vertices", b.num_vertices()}, {"faces", b.num_faces()}}}};
   j["homology_map"] = matrix_json(r.matching.homology_map);
   j["cohomology_map"] = matrix_json(r.matching.cohomology_map);
   j["intersection_form_a"] = matrix_json(r.basis_a.intersection_form);

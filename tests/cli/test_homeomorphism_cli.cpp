@@ -83,7 +83,7 @@ TEST_F(HomeomorphismCli, BadInputExitsTwoAndWritesNothing) {
            file("bad"),
        "genus mismatch"},
       {"homeomorphism " + file("result.json") + " " + file("B.obj") + " " + file("A.obj") + " -o " + file("bad"),
-       "basis_"},
+       "the result was computed for a mesh A with"},
       {homeo("--root-a 99999999 -o " + file("bad")), "--root-a"},
       {homeo("--root-b 99999999 -o " + file("bad")), "--root-b"},
       {homeo("-o " + file("A.obj")), "directory"},

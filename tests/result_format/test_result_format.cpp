@@ -128,11 +128,22 @@ TEST(ResultFormat, ResultReaderRejectsWithFileAndKey) {
 
 TEST(ResultFormat, ResultMustFitTheMeshes) {
   const Inferred& fx = inferred();
-  const Surface bigger = test::grid_torus(14, 8);  // the stored loops are no longer loops of adjacent vertices
-  expect_error([&] { parse_result(parse_json(fx.text, "r.json"), "r.json", fx.torus, bigger); }, {"r.json: key 'basis_b' loop"});
-  const Surface small = test::grid_torus(4, 3);
+  const Surface bigger = test::grid_torus(14, 8), small = test::grid_torus(4, 3);
+  // The recorded mesh sizes name the mismatch first.
+  expect_error([&] { parse_result(parse_json(fx.text, "r.json"), "r.json", fx.torus, bigger); },
+               {"r.json: key 'meshes': the result was computed for a mesh B with 96 vertices and 192 faces",
+                "grid_torus has 112 vertices and 224 faces"});
   expect_error([&] { parse_result(parse_json(fx.text, "r.json"), "r.json", small, fx.torus); },
-               {"r.json: key 'basis_a' loop", "is not a vertex of"});
+               {"mesh A with 96 vertices", "has 12 vertices and 24 faces"});
+  // Without them (results written before the key existed) the basis loops still must fit.
+  nlohmann::json old = parse_json(fx.text, "r.json");
+  old.erase("meshes");
+  expect_error([&] { parse_result(old, "r.json", fx.torus, bigger); }, {"r.json: key 'basis_b' loop"});
+  expect_error([&] { parse_result(old, "r.json", small, fx.torus); }, {"r.json: key 'basis_a' loop", "is not a vertex of"});
+  nlohmann::json bad = parse_json(fx.text, "r.json");
+  bad["meshes"]["a"]["faces"] = "many";
+  expect_error([&] { parse_result(bad, "r.json", fx.torus, fx.torus); }, {"r.json: key 'meshes': expected"});
+  EXPECT_NO_THROW(parse_result(parse_json(fx.text, "r.json"), "r.json", fx.torus, fx.torus));
   GenerateOptions o;
   o.genus = 2;
   o.target_vertices = 600;
