@@ -54,9 +54,8 @@ struct AnswerConfidence {
   std::vector<std::string> warnings;  ///< plain language, one per reason the answer is not determined
   bool determined() const { return support == Support::Determined; }
 };
-/// A column whose transported class is farther than this (relative, G-metric) from the answer's is Completed: on
-/// bench_robustness (with `homap example`'s narrow twist) the closest wrong answer the other rules let through
-/// had 0.295 (docs/confidence.md, "Calibration").
+/// A column whose transported class is farther than this (relative, G-metric) from the answer's is Completed; set
+/// below every wrong answer the other rules let through on bench_robustness (docs/confidence.md, "Calibration").
 inline constexpr double kMaxColumnFit = 0.28;
 /// A runner-up with evidence below this is a near tie: under Gaussian errors of the measured spread it is at least
 /// e^-3 ≈ 5 % as likely as the answer, so the columns in which it differs are ambiguous (point maps only).

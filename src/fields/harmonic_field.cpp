@@ -1,5 +1,6 @@
 // Harmonic fields: the class of a closed form or of a face field, and its transfer by M̄ = M⁻ᵀ.
 #include <Eigen/Dense>
+#include <fmt/format.h>
 #include <cmath>
 #include <string>
 
@@ -7,15 +8,6 @@
 #include "homap/fields.h"
 
 namespace homap {
-namespace {
-
-std::string format_double(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", x);
-  return buffer;
-}
-
-}  // namespace
 
 Eigen::VectorXd periods_of_closed_form(const Surface& s, const HomologyBasis& basis, const Eigen::VectorXd& form,
                                        const HarmonicClassOptions& options) {
@@ -27,9 +19,9 @@ Eigen::VectorXd periods_of_closed_form(const Surface& s, const HomologyBasis& ba
   Index face = -1;
   const double defect = closedness_defect(s, form, &face);
   if (defect > options.closedness_tolerance)
-    throw InputError("1-form is not closed: max_f |d1 α| / max_e |α| = " + format_double(defect) + " (face " +
-                     std::to_string(face) + "), above the tolerance " + format_double(options.closedness_tolerance) +
-                     "; give per-face vectors instead to use its harmonic part");
+    throw InputError(fmt::format("1-form is not closed: max_f |d1 α| / max_e |α| = {:.3g} (face {}), above the "
+                                 "tolerance {:.3g}; give per-face vectors instead to use its harmonic part",
+                                 defect, face, options.closedness_tolerance));
   Eigen::VectorXd x(Index(basis.loops.size()));
   for (size_t i = 0; i < basis.loops.size(); ++i) x[Index(i)] = integrate_along(s, form, basis.loops[i])[0];
   return x;
