@@ -266,7 +266,7 @@ int main(int argc, char** argv) {
       o.seed = 1000003ull * run.seed + 7919ull * run.level + 31ull * std::uint64_t(run.kind) + 1;
       if (run.kind == Kind::Noise) o.noise = x;
       if (run.kind == Kind::Outliers) o.outliers = x;
-      if (run.kind == Kind::Sparsity) o.keep = Index(x);
+      if (run.kind == Kind::Sparsity) o.keep = std::min(Index(x), args.samples);
       const auto t0 = Clock::now();
       try {
         Correspondences c = degrade_correspondences(*d.a, *d.b, d.dense, o);

@@ -39,8 +39,9 @@ struct DegradeOptions {
 };
 
 /// The degraded correspondences, in the order drawn. The three degradations apply in the order keep,
-/// outliers, noise. Throws InputError for an empty input, samples or keep < 1, outliers outside [0, 1] or
-/// noise outside [0, 10] (diagonals), naming the option.
+/// outliers, noise. Throws InputError for an empty input, samples or keep < 1, keep > samples, outliers outside
+/// [0, 1] or noise outside [0, 10] (diagonals), naming the option. A map with fewer correspondences than
+/// `samples` gives all of them (keep then applies to those).
 Correspondences degrade_correspondences(const Surface& a, const Surface& b, const Correspondences& dense,
                                         const DegradeOptions& options);
 

@@ -49,7 +49,7 @@ def test_moderately_degraded_map_keeps_the_answer(example, outliers, noise):
     assert abs(r.map["inlier_share"] - (1 - outliers)) < 0.1
 
 
-def test_bad_arguments(example):
+def test_bad_arguments(example, tmp_path):
     with pytest.raises(ValueError, match="outliers"):
         homap.degrade(*mesh_args(example), vtpm=example["vtpm"], outliers=1.5)
     with pytest.raises(ValueError, match="noise"):
@@ -58,8 +58,13 @@ def test_bad_arguments(example):
         homap.degrade(*mesh_args(example), vtpm=example["vtpm"], v2v=np.zeros(len(example["VA"]), int))
     with pytest.raises(ValueError, match="n:"):
         homap.degrade(*mesh_args(example), vtpm=example["vtpm"], n=0)
+    with pytest.raises(ValueError, match=r"keep \(20\) is more than the samples drawn \(10\)"):
+        homap.degrade(*mesh_args(example), vtpm=example["vtpm"], n=10, keep=20)
     p = run_cli("degrade", example["A"], example["B"], "-o", "/tmp/never-written.samples")
     assert p.returncode == 2 and "exactly one map to degrade" in p.stderr
+    out = tmp_path / "never.samples"
+    p = run_cli("degrade", example["A"], example["B"], "--vtpm", example["vtpm"], "-n", 10, "-k", 20, "-o", out)
+    assert p.returncode == 2 and "keep (20)" in p.stderr and not out.exists()
 
 
 def test_modulus_weights_never_make_the_concentrated_twist_confidently_wrong(example):

@@ -65,6 +65,11 @@ Correspondences degrade_correspondences(const Surface& a, const Surface& b, cons
       throw InputError("degrade: correspondence " + std::to_string(i) + " has a face out of range");
   if (o.samples < 1) throw InputError("degrade: samples must be at least 1, got " + std::to_string(o.samples));
   if (o.keep && *o.keep < 1) throw InputError("degrade: keep must be at least 1, got " + std::to_string(*o.keep));
+  // A map with fewer correspondences than `samples` caps the draw (and then keep), but keeping more than was
+  // asked to be drawn is a contradictory request, not something to round silently.
+  if (o.keep && *o.keep > o.samples)
+    throw InputError("degrade: keep (" + std::to_string(*o.keep) + ") is more than the samples drawn (" +
+                     std::to_string(o.samples) + ")");
   if (!(o.outliers >= 0 && o.outliers <= 1))
     throw InputError("degrade: outliers must be a fraction in [0, 1], got " + std::to_string(o.outliers));
   if (!(o.noise >= 0 && o.noise <= 10))

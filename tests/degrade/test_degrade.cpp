@@ -230,6 +230,11 @@ TEST(Degrade, RejectsBadOptions) {
   EXPECT_THROW(degrade_correspondences(t, t, {}, {}), InputError);
   EXPECT_THROW(degrade_correspondences(t, t, dense, with([](DegradeOptions& o) { o.samples = 0; })), InputError);
   EXPECT_THROW(degrade_correspondences(t, t, dense, with([](DegradeOptions& o) { o.keep = 0; })), InputError);
+  EXPECT_THROW(degrade_correspondences(t, t, dense, with([](DegradeOptions& o) {
+                 o.samples = 10;
+                 o.keep = 11;
+               })),
+               InputError);
   EXPECT_THROW(degrade_correspondences(t, t, dense, with([](DegradeOptions& o) { o.outliers = 1.5; })), InputError);
   EXPECT_THROW(degrade_correspondences(t, t, dense, with([](DegradeOptions& o) { o.noise = -0.1; })), InputError);
   EXPECT_THROW(degrade_correspondences(t, t, dense, with([](DegradeOptions& o) { o.noise = std::nan(""); })),
