@@ -20,9 +20,9 @@ const Registration registration{Command{
     "generate", "Write a procedural closed surface of a given genus (for tests, benchmarks and examples)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<GenerateArgs>();
-      sub.add_option("--genus,-g", args->options.genus, "genus, 0..16")->required()->check(CLI::Range(0, 64));
+      sub.add_option("--genus,-g", args->options.genus, "genus, 0..64")->required()->check(CLI::Range(0, 64));
       sub.add_option("--resolution,-r", args->options.target_vertices,
-                     "target number of vertices (the result is within a factor ~1.3)")
+                     "target number of vertices (the result is within a factor ~1.3, or the fewest the genus needs)")
           ->capture_default_str()
           ->check(CLI::Range(Index(8), Index(20'000'000)));
       const std::map<std::string, SurfaceFamily> families{{"ring-chain", SurfaceFamily::RingChain},
