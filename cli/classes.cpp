@@ -66,6 +66,7 @@ struct ShortestArgs {
   std::string mesh, loops, result, side = "a", h, output;
   Index from = -1, to = -1, through = -1;
   int max_starts = LoopSearchOptions{}.max_starts;
+  std::size_t max_states = LoopSearchOptions{}.max_states;
 };
 
 int run_shortest(const ShortestArgs& args) {
@@ -94,6 +95,7 @@ int run_shortest(const ShortestArgs& args) {
   const Eigen::VectorXi h = parse_integer_list(args.h, Index(basis.loops.size()), "--class");
   LoopSearchOptions options;
   options.max_starts = args.max_starts;
+  options.max_states = args.max_states;
   const bool path = args.from >= 0;
   const Path edges = path ? shortest_path_in_class(s, basis, args.from, args.to, h, options)
                           : shortest_loop_in_class(s, basis, h, args.through, options);
@@ -149,6 +151,9 @@ const Registration shortest_registration{Command{
       sub.add_option("--through", args->through, "loop through this vertex (exact)")->check(CLI::NonNegativeNumber);
       sub.add_option("--max-starts", args->max_starts, "loop start vertices tried; 0 = all (provably shortest)")
           ->check(CLI::NonNegativeNumber);
+      sub.add_option("--max-states", args->max_states,
+                     "covering-graph states searched at most (about 40 bytes and a few µs each); beyond: exit 3")
+          ->check(CLI::Range(std::size_t{1}, std::size_t{2'000'000'000}));
       sub.add_option("-o,--output", args->output, "output vertex sequence file")->required();
       return [args] { return run_shortest(*args); };
     }}};

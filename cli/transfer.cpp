@@ -17,6 +17,7 @@ namespace {
 struct TransferArgs {
   std::string result, mesh_a, mesh_b, loops, output;
   int max_starts = LoopSearchOptions{}.max_starts;
+  std::size_t max_states = LoopSearchOptions{}.max_states;
 };
 
 std::string format_vector(const Eigen::VectorXi& h) {
@@ -54,6 +55,7 @@ int run(const TransferArgs& args) {
 
   LoopSearchOptions options;
   options.max_starts = args.max_starts;
+  options.max_states = args.max_states;
   const std::vector<Loop> loops_on_b = transfer_loops(a, basis_a, b, basis_b, m, loops_on_a, options);
 
   std::vector<std::string> lines;
@@ -99,6 +101,9 @@ const Registration registration{Command{
       sub.add_option("--max-starts", args->max_starts,
                      "start vertices tried per loop; 0 = all crossing vertices, provably shortest (slower)")
           ->check(CLI::NonNegativeNumber);
+      sub.add_option("--max-states", args->max_states,
+                     "covering-graph states searched at most (about 40 bytes and a few µs each); beyond: exit 3")
+          ->check(CLI::Range(std::size_t{1}, std::size_t{2'000'000'000}));
       sub.add_option("-o,--output", args->output, "output loops file on B")->required();
       return [args] { return run(*args); };
     }}};

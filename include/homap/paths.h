@@ -39,8 +39,9 @@ struct LoopSearchOptions {
   /// cover vertices spread out by farthest-point sampling (plus the basis root), which is much faster and
   /// usually, but not provably, optimal.
   int max_starts = 8;
-  /// Budget of covering-graph states settled per search; exceeding it throws NumericalError instead of
-  /// exhausting memory (each state costs about 40 bytes).
+  /// Budget of covering-graph states per call (summed over the start vertices of a loop search); exceeding it
+  /// throws NumericalError instead of exhausting memory or time (each state costs about 40 bytes and a few µs;
+  /// the states a loop search needs grow like the loop's length to the power 2g).
   std::size_t max_states = 20'000'000;
   /// When set, the searches add their work counters here.
   LoopSearchStats* stats = nullptr;

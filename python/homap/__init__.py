@@ -122,7 +122,7 @@ def shortest_loop_in_class(V, F, loops, h, through=None, max_starts=8, max_state
 
     ``h``: (2g,) integers. ``through``: a vertex the loop must pass through (then the result is exact); None
     searches from ``max_starts`` start vertices (0 = all candidates: the globally shortest loop, slower).
-    ``max_states`` bounds the covering-graph states per search (about 40 bytes each): beyond it RuntimeError.
+    ``max_states`` bounds the covering-graph states of the call (all starts; about 40 bytes each): beyond it RuntimeError.
     Returns the loop as a closed vertex sequence (int64 array; empty for h = 0).
     """
     s = _surface(V, F)

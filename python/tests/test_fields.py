@@ -279,6 +279,15 @@ def test_cli_classes_and_shortest(example, tmp_path):
     assert p.returncode == 2 and "basis_a" in p.stderr  # A's basis does not fit B
     p = run_cli("shortest", d / "B.obj", "--result", res, "--class", "0 1 0 0", "--from", "3", "-o", out)
     assert p.returncode == 2 and "--from and --to go together" in p.stderr
+    # A large multiple needs a covering search far beyond a small budget: exit 3 in bounded time, naming the
+    # option, and no output written.
+    big = tmp_path / "never.txt"
+    p = run_cli("shortest", d / "B.obj", "--result", res, "--side", "b", "--class", "50 0 0 0", "--max-states",
+                "100000", "-o", big)
+    assert p.returncode == 3 and "--max-states" in p.stderr and not big.exists(), p.stderr
+    p = run_cli("shortest", d / "B.obj", "--result", res, "--side", "b", "--class", "0 1 0 0", "--max-states", "0",
+                "-o", big)
+    assert p.returncode == 2 and not big.exists()
 
 
 def _read_face_field_ply(path):

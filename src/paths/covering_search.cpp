@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <queue>
@@ -214,7 +215,11 @@ class StateTable {
 class StateStore {
  public:
   StateStore(const Surface& s, std::size_t max_states, const std::string& what, LoopSearchStats* stats)
-      : s_(s), nv_(std::uint64_t(s.num_vertices())), max_states_(max_states), what_(what), stats_(stats) {}
+      : s_(s),
+        nv_(std::uint64_t(s.num_vertices())),
+        max_states_(std::min<std::size_t>(max_states, std::numeric_limits<std::int32_t>::max())),  // int32 ids
+        what_(what),
+        stats_(stats) {}
   ~StateStore() {
     if (stats_) {
       ++stats_->searches;
@@ -227,8 +232,8 @@ class StateStore {
     if (vertex.size() >= max_states_)
       throw NumericalError(fmt::format(
           "{}: the homology-cover search exceeded its budget of {} states before reaching the requested class "
-          "(surface '{}', {} vertices); raise LoopSearchOptions::max_states or ask for a class with shorter "
-          "representatives",
+          "(surface '{}', {} vertices); raise the budget (CLI --max-states, LoopSearchOptions::max_states, Python "
+          "max_states) or ask for a class with shorter representatives",
           what_, max_states_, s_.source(), s_.num_vertices()));
     const auto id = std::int32_t(vertex.size());
     vertex.push_back(v);

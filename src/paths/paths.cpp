@@ -157,10 +157,24 @@ Loop shortest_loop_in_class(const Surface& s, const HomologyBasis& basis, const 
   std::vector<char> excluded(s.num_vertices(), 0);
   std::optional<detail::CoverSearchResult> best;
   double bound = std::numeric_limits<double>::infinity();
+  // One budget for the whole call: a class whose loops are long (a large multiple) fails once, in bounded time,
+  // instead of once per start.
+  LoopSearchStats used;
+  struct AddStats {
+    const LoopSearchStats& used;
+    LoopSearchStats* total;
+    ~AddStats() {
+      if (total) total->searches += used.searches, total->states += used.states;
+    }
+  } add_stats{used, options.stats};
   for (Index start : starts) {
-    auto found = detail::cover_loop_search(s, graph, cochains, start, target, excluded, bound, options.max_states, fmt::format("{} (class {}, start vertex {})", what,
-                                                                      format_vector(h), start),
-                                      options.stats);
+    const std::size_t left = options.max_states > used.states ? options.max_states - used.states : 0;
+    const std::string search =
+        used.states == 0
+            ? fmt::format("{} (class {}, start vertex {})", what, format_vector(h), start)
+            : fmt::format("{} (class {}, start vertex {}; {} of the call's {} states spent on earlier starts)", what,
+                          format_vector(h), start, used.states, options.max_states);
+    auto found = detail::cover_loop_search(s, graph, cochains, start, target, excluded, bound, left, search, &used);
     if (found && found->length < bound) {
       bound = found->length;
       best = std::move(found);

@@ -220,6 +220,36 @@ TEST(ShortestLoop, ZeroClassIsEmptyAndBadInputIsRejected) {
   }
 }
 
+// The state budget bounds the whole call, not each start: a budget above every single search's states but below
+// their sum fails (and names the states the earlier starts spent), the sum itself succeeds.
+TEST(ShortestLoop, StateBudgetCoversAllStartsOfACall) {
+  const Surface s = test::grid_torus(kNu, kNv, kR, kr);
+  const HomologyBasis basis = tree_cotree_basis(s);
+  const PeriodCochains cochains = period_cochains(s, basis);
+  LoopSearchStats stats;
+  LoopSearchOptions options;
+  options.max_starts = 0;
+  options.stats = &stats;
+  const Eigen::VectorXi h = vec({2, 1});
+  const Loop loop = shortest_loop_in_class(s, basis, cochains, h, -1, options);
+  ASSERT_GT(stats.searches, 2u);
+  const std::size_t total = stats.states;
+  options.max_states = total;
+  stats = {};
+  EXPECT_EQ(shortest_loop_in_class(s, basis, cochains, h, -1, options), loop);
+  EXPECT_EQ(stats.states, total);
+  options.max_states = total - 1;
+  stats = {};
+  try {
+    shortest_loop_in_class(s, basis, cochains, h, -1, options);
+    ADD_FAILURE() << "expected NumericalError";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("spent on earlier starts"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--max-states"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(stats.states, total - 1);  // counted on the way out of the failed call too
+}
+
 TEST(ShortestLoop, CustomEdgeLengthsAreWhatIsMinimized) {
   const Surface s = test::grid_torus(kNu, kNv, kR, kr);
   const HomologyBasis basis = winding_basis(s);
