@@ -1,10 +1,11 @@
 // Compatible cut graphs + homeomorphism A <-> B (docs/homeomorphism.md). Plain program:
-//   bench_homeomorphism [--runs N]
+//   bench_homeomorphism [--runs N] [--only SUBSTRING]   (--only: the cases whose name contains SUBSTRING)
 // For each case: M is inferred first (not timed), then homeomorphism() is timed (wall clock, median of N runs;
-// the stage split is from the median run). Prints one Markdown table row per case, with the vertices the
+// the stage split is from the median run; CPU s = process CPU time, median). Prints one Markdown table row per case, with the vertices the
 // refinement added on each side.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -24,19 +25,29 @@ using namespace homap;
 
 using test::deformed;
 
+std::string only;  // --only: run the cases whose name contains this
+
+bool selected(const std::string& name) { return name.find(only) != std::string::npos; }
+
 void run_case(const std::string& name, const Surface& a, const HomologyBasis& ba, const Surface& b,
               const HomologyBasis& bb, const MatrixXi& m, int runs) {
+  if (!selected(name)) return;
   std::vector<std::pair<double, Homeomorphism>> results;
+  std::vector<double> cpu;  // process CPU seconds per run (the machine is shared: wall time depends on the load)
   for (int r = 0; r < runs; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     Homeomorphism h = homeomorphism(a, ba, b, bb, m);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
     results.emplace_back(s, std::move(h));
   }
   std::sort(results.begin(), results.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::sort(cpu.begin(), cpu.end());
   const auto& [seconds, h] = results[results.size() / 2];
-  std::printf("| %s | %d | %d / %d | %.3f | %.3f | %.3f | %.3f | %d / %d | %.1e / %.1e |\n", name.c_str(), a.genus(),
-              a.num_vertices(), b.num_vertices(), h.cut_seconds, h.embed_seconds, h.locate_seconds, seconds,
+  std::printf("| %s | %d | %d / %d | %.3f | %.3f | %.3f | %.3f | %.3f | %d / %d | %.1e / %.1e |\n", name.c_str(),
+              a.genus(), a.num_vertices(), b.num_vertices(), h.cut_seconds, h.embed_seconds, h.locate_seconds, seconds,
+              cpu[cpu.size() / 2],
               int(h.cut.a.vertices_added()), int(h.cut.b.vertices_added()), h.embedding_a.min_area_ratio,
               h.embedding_b.min_area_ratio);
   std::fflush(stdout);
@@ -44,6 +55,7 @@ void run_case(const std::string& name, const Surface& a, const HomologyBasis& ba
 
 void reference(const std::string& name, const std::string& fa, const std::string& fb, const std::string& map,
                int runs) {
+  if (!selected(name)) return;
   const std::string dir = std::string(HOMAP_SHARED_DATA) + "/reference/";
   const Surface a = read_surface(dir + fa), b = read_surface(dir + fb);
   std::unique_ptr<InputMap> input =
@@ -58,8 +70,9 @@ int main(int argc, char** argv) {
   int runs = 3;
   for (int i = 1; i < argc; ++i)
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
-  std::printf("| case | g | vertices A / B | cut graphs s | embeddings s | overlay s | total s | added A / B | min area A / B |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+  std::printf("| case | g | vertices A / B | cut graphs s | embeddings s | overlay s | total s | CPU s | added A / B | min area A / B |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   try {
     reference("double torus id", "double_torus_round_iso.obj", "double_torus_blocky.obj",
               "double_torus_round_iso_on_blocky_id.vtpm", runs);
@@ -70,6 +83,9 @@ int main(int argc, char** argv) {
     std::printf("| reference pairs | error: %s |\n", e.what());
   }
   for (int g : {8}) {
+    if (!selected("generated ring chain, deformed copy, M = I") &&
+        !selected("generated ring chain, deformed copy, handle twist"))
+      break;
     GenerateOptions o;
     o.genus = g;
     o.target_vertices = 100000;

@@ -2,95 +2,96 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <limits>
+#include <numeric>
 #include <queue>
-#include <unordered_map>
 
 #include "homap/error.h"
+#include "paths/cover_tables.h"
 #include "paths/covering_search.h"
 
 namespace homap::cut_detail {
 namespace {
 
-struct VectorHash {
-  std::size_t operator()(const std::vector<int>& p) const {
-    std::size_t h = 1469598103934665603ull;
-    for (int x : p) h = (h ^ std::size_t(std::uint32_t(x))) * 1099511628211ull;
-    return h;
+/// An integer matrix Q whose real kernel is the span of `vectors` (n entries each): Q p = Q p' iff p − p' lies in
+/// that span, and p is linearly independent of the vectors iff Q p ≠ 0. Exact: reduced row echelon form of the
+/// vectors with integer rows (each scaled to gcd 1), then one kernel vector per free column.
+RowMajorXi quotient_map(const std::vector<Eigen::VectorXi>& vectors, int n) {
+  using Row = std::vector<long long>;
+  auto normalize = [](Row& r) {
+    long long g = 0;
+    for (long long x : r) g = std::gcd(g, x);
+    if (g > 1)
+      for (long long& x : r) x /= g;
+  };
+  auto eliminate = [&](Row& r, const Row& by, int c) {  // r := by[c] r − r[c] by, zero at column c
+    if (r[c] == 0) return;
+    const long long a = by[c], b = r[c];
+    for (int j = 0; j < n; ++j) r[j] = a * r[j] - b * by[j];
+    normalize(r);
+  };
+  std::vector<Row> rows;
+  std::vector<int> pivot;
+  for (const Eigen::VectorXi& v : vectors) {
+    Row r(v.data(), v.data() + n);
+    for (std::size_t i = 0; i < rows.size(); ++i) eliminate(r, rows[i], pivot[i]);
+    const int c = int(std::find_if(r.begin(), r.end(), [](long long x) { return x != 0; }) - r.begin());
+    if (c == n) continue;  // dependent
+    normalize(r);
+    for (std::size_t i = 0; i < rows.size(); ++i) eliminate(rows[i], r, c);
+    rows.push_back(std::move(r));
+    pivot.push_back(c);
   }
-};
-
-/// Period vectors interned to dense ids.
-class Periods {
- public:
-  explicit Periods(int n) : n_(n) {}
-  int intern(const std::vector<int>& p) {
-    auto [it, inserted] = ids_.try_emplace(p, int(ids_.size()));
-    if (inserted) pool_.insert(pool_.end(), p.begin(), p.end());
-    return it->second;
+  std::vector<Row> kernel;
+  for (int j = 0; j < n; ++j) {
+    if (std::find(pivot.begin(), pivot.end(), j) != pivot.end()) continue;
+    long long scale = 1;  // x_j = scale, x_{pivot i} = −scale row_i[j] / row_i[pivot i]
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (rows[i][j] != 0) scale = std::lcm(scale, std::abs(rows[i][pivot[i]]));
+    Row x(n, 0);
+    x[j] = scale;
+    for (std::size_t i = 0; i < rows.size(); ++i) x[pivot[i]] = -scale * rows[i][j] / rows[i][pivot[i]];
+    normalize(x);
+    kernel.push_back(std::move(x));
   }
-  int step(int id, const int* delta) {
-    std::vector<int> p(pool_.begin() + std::ptrdiff_t(id) * n_, pool_.begin() + std::ptrdiff_t(id + 1) * n_);
-    for (int k = 0; k < n_; ++k) p[k] += delta[k];
-    return intern(p);
-  }
-  Eigen::VectorXd vector(int id) const {
-    Eigen::VectorXd v(n_);
-    for (int k = 0; k < n_; ++k) v[k] = pool_[std::size_t(id) * n_ + k];
-    return v;
-  }
-
- private:
-  int n_;
-  std::vector<int> pool_;
-  std::unordered_map<std::vector<int>, int, VectorHash> ids_;
-};
-
-/// Tests vectors for linear independence of a fixed set (Gram–Schmidt on small integer vectors: exact enough,
-/// the entries are tiny integers).
-class IndependenceTest {
- public:
-  explicit IndependenceTest(const std::vector<Eigen::VectorXi>& vectors) {
-    for (const auto& v : vectors) {
-      const Eigen::VectorXd r = residual(v.cast<double>());
-      if (r.norm() > 1e-6) basis_.push_back(r.normalized());
-    }
-  }
-  bool independent(const Eigen::VectorXd& v) const { return residual(v).norm() > 1e-6; }
-
- private:
-  Eigen::VectorXd residual(Eigen::VectorXd v) const {
-    for (const auto& b : basis_) v -= b.dot(v) * b;
-    return v;
-  }
-  std::vector<Eigen::VectorXd> basis_;
-};
+  RowMajorXi q(Index(kernel.size()), n);
+  for (std::size_t i = 0; i < kernel.size(); ++i)
+    for (int j = 0; j < n; ++j) q(Index(i), j) = int(kernel[i][j]);
+  return q;
+}
 
 }  // namespace
 
 std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
   const Surface& s = m.surface();
   const int n = int(m.eta.cols());
-  const std::vector<double> to_root = detail::surface_distances(s, detail::SurfaceGraph(s), q.root);
+  // A* bound: the straight-line distance to the root (consistent; no Dijkstra over the whole surface per search).
+  std::vector<double> to_root(s.num_vertices());
+  for (Index v = 0; v < s.num_vertices(); ++v) to_root[v] = (s.position(v) - s.position(q.root)).norm();
   const bool labelled = !q.out_labels.empty();
   std::vector<int> may_return(s.num_vertices(), 0);  // 1 + the spoke's label (0: may not return)
   for (std::size_t i = 0; i < q.in_spokes.size(); ++i) may_return[q.in_spokes[i]] = 1 + (labelled ? q.in_labels[i] : 0);
+  // A free-class search only asks whether the loop's periods are independent of the earlier loops', so its
+  // states are periods modulo their span (Q p): loops that differ by earlier classes share states.
+  RowMajorXi projected;
+  if (q.free_class) {
+    const RowMajorXi quotient = quotient_map(q.independent_of, n);
+    projected = RowMajorXi::Zero(s.num_edges(), quotient.rows());
+    for (Index e = 0; e < s.num_edges(); ++e)
+      if (!m.eta.row(e).isZero()) projected.row(e) = (quotient * m.eta.row(e).transpose()).transpose();
+  }
+  const RowMajorXi& eta = q.free_class ? projected : m.eta;
+  const int width = int(eta.cols());
   std::vector<char> edge_active(s.num_edges(), 0);
   std::vector<double> length(s.num_edges());
-  for (Index e = 0; e < s.num_edges(); ++e) edge_active[e] = !m.eta.row(e).isZero(), length[e] = s.edge_length(e);
+  for (Index e = 0; e < s.num_edges(); ++e) edge_active[e] = !eta.row(e).isZero(), length[e] = s.edge_length(e);
 
-  Periods periods(n);
-  const int zero = periods.intern(std::vector<int>(n, 0));
-  const int target =
-      q.free_class ? -1 : periods.intern(std::vector<int>(q.target.data(), q.target.data() + q.target.size()));
-  const IndependenceTest independence(q.independent_of);
-  std::unordered_map<int, bool> accepted;  // per closed period id, for free_class
-  auto accept = [&](int closed) {
-    if (!q.free_class) return closed == target;
-    auto [it, inserted] = accepted.try_emplace(closed, false);
-    if (inserted) it->second = independence.independent(periods.vector(closed));
-    return it->second;
-  };
+  const Eigen::VectorXi goal = q.free_class ? Eigen::VectorXi(Eigen::VectorXi::Zero(width)) : q.target;
+  detail::PeriodTable periods(width, goal);
+  const int zero = periods.intern(std::vector<int>(width, 0));
+  const int target = q.free_class ? -1 : periods.intern(std::vector<int>(goal.data(), goal.data() + width));
+  auto accept = [&](int closed) { return q.free_class ? closed != zero : closed == target; };
 
   std::vector<Index> vertex;
   std::vector<int> period;
@@ -98,38 +99,37 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
   std::vector<std::int32_t> parent;
   std::vector<char> settled;
   std::vector<int> label;
-  std::unordered_map<std::uint64_t, std::int32_t> index;
-  index.reserve(std::size_t(s.num_vertices()) * 2);
+  detail::StateTable index;
   auto key = [&](Index v, int p) { return std::uint64_t(p) * std::uint64_t(s.num_vertices()) + std::uint64_t(v); };
   using Item = std::pair<double, std::int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
   auto reach = [&](Index w, int p, double d, std::int32_t from, int l) {
     std::uint64_t k = key(w, p);
-    auto it = index.find(k);
-    if (it != index.end() && label[it->second] != l) {  // a second label for this state (labelled searches)
+    std::int32_t u = index.find(k);
+    if (u >= 0 && label[u] != l) {  // a second label for this state (labelled searches)
+      if (!labelled) return;
       k |= std::uint64_t(1) << 63;
-      it = index.find(k);
-      if (it == index.end() && !labelled) return;
+      u = index.find(k);
     }
-    if (it == index.end()) {
+    if (u < 0) {
       if (vertex.size() >= q.max_states)
         throw NumericalError(fmt::format(
             "{}: the homology-cover search exceeded its budget of {} states (surface '{}', {} vertices)", q.what,
             q.max_states, s.source(), s.num_vertices()));
-      it = index.emplace(k, std::int32_t(vertex.size())).first;
+      u = std::int32_t(vertex.size());
+      index.insert(k, u);
       vertex.push_back(w), period.push_back(p), dist.push_back(d), parent.push_back(from), settled.push_back(0);
       label.push_back(l);
     } else {
-      const std::int32_t u = it->second;
       if (label[u] != l || settled[u] || d >= dist[u]) return;  // a third label is dropped
       dist[u] = d, parent[u] = from;
     }
-    queue.emplace(d + to_root[w], it->second);
+    queue.emplace(d + to_root[w], u);
   };
   auto periods_after = [&](int p, Index h) {
-    if (!edge_active[s.edge(h)]) return p;
-    const Eigen::VectorXi delta = m.along(h);
-    return periods.step(p, delta.data());
+    const Index e = s.edge(h);
+    if (!edge_active[e]) return p;
+    return periods.step_dense(p, e, s.sign(h), eta.row(e).data());
   };
 
   for (std::size_t i = 0; i < q.out_spokes.size(); ++i) {

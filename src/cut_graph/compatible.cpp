@@ -30,9 +30,9 @@ LoopSystem finish_side(Side& side, const PeriodCochains& cochains) {
         throw NumericalError(fmt::format("{}: loops {} and {} share vertex {}", what, owner[v], k, v));
       owner[v] = k;
     }
-  LoopSystem out{side.pm.mesh, side.root, side.loops, MatrixXi(n, n), cut_detail::root_rotation(side), {}};
+  MatrixXi classes(n, n);
   for (int k = 0; k < n; ++k)
-    out.classes.col(k) = cochains.class_of_periods(cut_detail::loop_periods(side.pm, side.loops[k]));
+    classes.col(k) = cochains.class_of_periods(cut_detail::loop_periods(side.pm, side.loops[k]));
   const CutDisk disk = cut_along(s, cut_detail::cut_edges(side));
   if (disk.euler_characteristic != 1 || disk.boundary_loops != 1)
     throw NumericalError(fmt::format("{}: cutting along the loops gives χ = {} and {} boundary loops, not a disk",
@@ -62,8 +62,9 @@ LoopSystem finish_side(Side& side, const PeriodCochains& cochains) {
   if (first == word.end() || int(word.size()) != 2 * n)
     throw NumericalError(fmt::format("{}: the cut disk's boundary has {} sides, expected {}", what, word.size(), 2 * n));
   std::rotate(word.begin(), first, word.end());
-  out.boundary_word = word;
-  return out;
+  std::vector<int> rotation = cut_detail::root_rotation(side);
+  return LoopSystem{std::move(side.pm.mesh), side.root, side.loops, std::move(classes), std::move(rotation),
+                    std::move(word)};
 }
 
 }  // namespace
@@ -130,14 +131,12 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
         request.free_sectors = false;
         request.sectors = cut_detail::sectors_of_loop(system_a.rotation, placed, k);
         request.label = k;
-        Side trial = side_b;  // a failed attempt's repairs are discarded
-        try {
-          cut_detail::add_loop(trial, request, options.max_states);
+        try {  // a failed attempt leaves side_b as it was (its repairs are discarded)
+          cut_detail::add_loop(side_b, request, options.max_states);
         } catch (const NumericalError& e) {
           if (round == 0) failures += fmt::format("\n  {}", e.what());
           continue;
         }
-        side_b = std::move(trial);
         placed.push_back(k);
         pending.erase(pending.begin() + std::ptrdiff_t(i));
         done = true;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <limits>
 #include <cmath>
+#include <optional>
 
 #include "cut_graph/arc_search.h"
 #include "homap/error.h"
@@ -76,7 +77,10 @@ std::vector<char> cut_edges(const Side& side) {
   return cut;
 }
 
-void split_chords(Side& side) {
+namespace {
+
+/// The chords of the cut surface (edges off the loops with both ends on them); empty when there are none.
+std::vector<char> chords(const Side& side) {
   const Surface& s = side.pm.surface();
   const std::vector<char> on = cut_vertices(side), cut = cut_edges(side);
   std::vector<char> split(s.num_edges(), 0);
@@ -85,7 +89,15 @@ void split_chords(Side& side) {
     split[e] = !cut[e] && on[s.E()(e, 0)] && on[s.E()(e, 1)];
     any = any || split[e];
   }
-  if (any) side.pm = split_edges(side.pm, split);
+  if (!any) split.clear();
+  return split;
+}
+
+}  // namespace
+
+void split_chords(Side& side) {
+  const std::vector<char> split = chords(side);
+  if (!split.empty()) side.pm = split_edges(side.pm, split);
 }
 
 std::vector<int> root_rotation(const Side& side) {
@@ -124,27 +136,39 @@ Sectors sectors_of_loop(const std::vector<int>& rotation, const std::vector<int>
   return sectors;
 }
 
-void add_loop(Side& side, const LoopRequest& request, std::size_t max_states) {
+namespace {
+
+template <class Refine>
+void grow_loop(Side& side, const LoopRequest& request, std::size_t max_states, Refine&& refine) {
   const int k = int(side.loops.size());
   const bool free_class = request.periods.size() == 0;
   std::vector<Eigen::VectorXi> earlier;
   for (const auto& loop : side.loops) earlier.push_back(loop_periods(side.pm, loop));
-  split_chords(side);
-  if (k > 0) {
-    // Every sector between consecutive ends gets two spokes, so that two ends can share one.
+  // Every sector between consecutive ends gets two spokes, so that two ends can share one: the edge from a short
+  // sector's first spoke to the next one is split. The chords and the short sectors of the unrefined star are
+  // split in one refinement (one mesh rebuild), a second one only where the chord splits left a sector short.
+  // (One spoke per sector for A's loops, which leave and return in different sectors, was tried: it changes A's
+  // loop system so that on the genus-8 bench pair B needed ten times more refinement.)
+  const std::size_t need = 2;
+  auto short_sectors = [&](std::vector<char>& split) {
     const Surface& s = side.pm.surface();
     const Star star = root_star(side);
-    std::vector<char> split(s.num_edges(), 0);
     bool any = false;
-    for (int c : star.code)
-      if (c != 0 && gap(star, c).size() < 2) {
+    for (int c : star.code) {
+      if (c != 0 && gap(star, c).size() < need) {
         const std::size_t i = std::size_t(std::find(star.code.begin(), star.code.end(), c) - star.code.begin());
         const Index h = s.find_halfedge(side.root, star.spokes[i]);
+        if (split.empty()) split.assign(s.num_edges(), 0);
         split[s.edge(Surface::next(h))] = 1;  // the edge from this end's spoke to the next spoke
         any = true;
       }
-    if (any) side.pm = split_edges(side.pm, split);
-  }
+    }
+    return any;
+  };
+  std::vector<char> split = chords(side);
+  if (k > 0) short_sectors(split);
+  if (!split.empty()) refine(split);
+  if (std::vector<char> more; k > 0 && short_sectors(more)) refine(more);
   // A shortest loop may touch itself, typically a lasso whose stem runs out and back along the same edges (the
   // mesh is too coarse for two parallel paths). Repair: the repeated vertices are kept out of the next search (a
   // slit or puncture of the cut surface, so the class and the sectors stay realizable) and the edges around
@@ -225,7 +249,25 @@ void add_loop(Side& side, const LoopRequest& request, std::size_t max_states) {
         h = s.next_around(h);
       } while (h != h0);
     }
-    side.pm = split_edges(side.pm, split);
+    refine(split);
+  }
+}
+
+}  // namespace
+
+void add_loop(Side& side, const LoopRequest& request, std::size_t max_states) {
+  // Strong guarantee without copying the mesh: the first split keeps the side's mesh, restored on failure.
+  std::optional<PeriodMesh> before;
+  auto refine = [&](const std::vector<char>& split) {
+    PeriodMesh refined = split_edges(side.pm, split);
+    if (!before) before = std::move(side.pm);
+    side.pm = std::move(refined);
+  };
+  try {
+    grow_loop(side, request, max_states, refine);
+  } catch (...) {
+    if (before) side.pm = std::move(*before);
+    throw;
   }
 }
 

@@ -54,17 +54,25 @@ namespace {
 // (from corner k - 3 to corner k - 2).
 using Pattern = std::array<int, 3>;
 
-std::vector<Pattern> patterns(const std::array<bool, 3>& split) {
+/// The new faces of a face whose flagged edges are split (at most four).
+struct Patterns {
+  std::array<Pattern, 4> face;
+  int count = 0;
+  const Pattern* begin() const { return face.data(); }
+  const Pattern* end() const { return face.data() + count; }
+};
+
+Patterns patterns(const std::array<bool, 3>& split) {
   const int count = int(split[0]) + int(split[1]) + int(split[2]);
-  if (count == 0) return {{0, 1, 2}};
-  if (count == 3) return {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}, {3, 4, 5}};
+  if (count == 0) return {{{{0, 1, 2}}}, 1};
+  if (count == 3) return {{{{0, 3, 5}, {3, 1, 4}, {5, 4, 2}, {3, 4, 5}}}, 4};
   if (count == 1) {
     const int k = split[0] ? 0 : split[1] ? 1 : 2;
-    return {{k, 3 + k, (k + 2) % 3}, {3 + k, (k + 1) % 3, (k + 2) % 3}};
+    return {{{{k, 3 + k, (k + 2) % 3}, {3 + k, (k + 1) % 3, (k + 2) % 3}}}, 2};
   }
   const int u = !split[0] ? 0 : !split[1] ? 1 : 2;  // the unsplit edge
   const int k = (u + 1) % 3, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-  return {{3 + k, k1, 3 + k1}, {k, 3 + k, 3 + k1}, {k, 3 + k1, k2}};
+  return {{{{3 + k, k1, 3 + k1}, {k, 3 + k, 3 + k1}, {k, 3 + k1, k2}}}, 3};
 }
 
 }  // namespace
@@ -86,15 +94,17 @@ PeriodMesh split_edges(const PeriodMesh& m, const std::vector<char>& split, std:
   MatrixX3d V(next, 3);
   V.topRows(s.num_vertices()) = s.V();
   for (std::size_t i = 0; i < added.size(); ++i) V.row(s.num_vertices() + Index(i)) = added[i].transpose();
-  std::vector<std::array<Index, 3>> faces;
+  // Per new face: its parent face and corner pattern (η on its edges is read from the parent afterwards).
+  const std::size_t capacity = std::size_t(s.num_faces()) + 4 * added.size();
+  std::vector<Index> parent;
+  std::vector<Pattern> pattern;
+  MatrixX3i F(Index(capacity), 3);
   std::vector<Index> original_face;
   std::vector<Eigen::Matrix3d> coordinates;
-  std::vector<int> potential;  // per new face corner: η potential inside the parent face (n values)
-  faces.reserve(std::size_t(s.num_faces()) + 2 * added.size());
+  parent.reserve(capacity), pattern.reserve(capacity), original_face.reserve(capacity), coordinates.reserve(capacity);
   for (Index f = 0; f < s.num_faces(); ++f) {
     std::array<bool, 3> is_split;
     std::array<Index, 6> vertex;
-    std::array<Eigen::VectorXi, 6> phi;
     std::array<Eigen::RowVector3d, 6> bary;
     for (int k = 0; k < 3; ++k) {
       const Index h = 3 * f + k;
@@ -102,30 +112,21 @@ PeriodMesh split_edges(const PeriodMesh& m, const std::vector<char>& split, std:
       vertex[k] = s.tail(h);
       bary[k] = m.mesh.corner_coordinates[f].row(k);
     }
-    phi[0] = Eigen::VectorXi::Zero(n);
-    phi[1] = m.along(3 * f);
-    phi[2] = phi[1] + m.along(3 * f + 1);
     for (int k = 0; k < 3; ++k) {
-      const int k1 = (k + 1) % 3;
       vertex[3 + k] = mid[s.edge(3 * f + k)];
-      // The midpoint takes the potential of the edge's higher-index end: the same rule from both faces.
-      phi[3 + k] = vertex[k] > vertex[k1] ? phi[k] : phi[k1];
-      bary[3 + k] = 0.5 * (bary[k] + bary[k1]);
+      bary[3 + k] = 0.5 * (bary[k] + bary[(k + 1) % 3]);
     }
     for (const Pattern& p : patterns(is_split)) {
-      faces.push_back({vertex[p[0]], vertex[p[1]], vertex[p[2]]});
+      const Index nf = Index(parent.size());
+      for (int j = 0; j < 3; ++j) F(nf, j) = vertex[p[j]];
+      parent.push_back(f), pattern.push_back(p);
       original_face.push_back(m.mesh.original_face[f]);
       Eigen::Matrix3d c;
-      for (int j = 0; j < 3; ++j) {
-        c.row(j) = bary[p[j]];
-        potential.insert(potential.end(), phi[p[j]].data(), phi[p[j]].data() + n);
-      }
+      for (int j = 0; j < 3; ++j) c.row(j) = bary[p[j]];
       coordinates.push_back(c);
     }
   }
-  MatrixX3i F(Index(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    for (int k = 0; k < 3; ++k) F(Index(f), k) = faces[f][k];
+  F.conservativeResize(Index(parent.size()), 3);
   Surface refined = [&] {
     try {
       return Surface(std::move(V), std::move(F), s.source());
@@ -137,12 +138,35 @@ PeriodMesh split_edges(const PeriodMesh& m, const std::vector<char>& split, std:
                                 std::move(coordinates)},
                  RowMajorXi()};
   const Surface& r = out.mesh.surface;
-  out.eta = RowMajorXi::Zero(r.num_edges(), n);
+  out.eta.resize(r.num_edges(), n);
+  // Potential of η inside parent face f at a pattern corner: 0 at corner 0, summed along the face's halfedges;
+  // a midpoint takes the potential of its edge's higher-index end (the same rule from both faces).
+  std::vector<int> phi_tail(n), phi_head(n);
+  auto potential = [&](Index f, int code, std::vector<int>& phi) {
+    int c = code;
+    if (code >= 3) {
+      const int k = code - 3, k1 = (k + 1) % 3;
+      c = s.tail(3 * f + k) > s.tail(3 * f + k1) ? k : k1;
+    }
+    std::fill(phi.begin(), phi.end(), 0);
+    for (int j = 0; j < c; ++j) {
+      const Index h = 3 * f + j;
+      const int sign = s.sign(h);
+      const int* row = m.eta.row(s.edge(h)).data();
+      for (int k = 0; k < n; ++k) phi[k] += sign * row[k];
+    }
+  };
   for (Index h = 0; h < r.num_halfedges(); ++h) {
     if (r.sign(h) < 0) continue;
-    const int* tail = potential.data() + std::size_t(h) * n;
-    const int* head = potential.data() + std::size_t(3 * Surface::face(h) + (h % 3 + 1) % 3) * n;
-    for (int k = 0; k < n; ++k) out.eta(r.edge(h), k) = head[k] - tail[k];
+    const Index nf = Surface::face(h), f = parent[nf];
+    const Pattern& p = pattern[nf];
+    if (p == Pattern{0, 1, 2}) {  // an unsplit face: the same edge as in m, oriented the same way
+      out.eta.row(r.edge(h)) = m.eta.row(s.edge(3 * f + h % 3));
+      continue;
+    }
+    potential(f, p[h % 3], phi_tail);
+    potential(f, p[(h % 3 + 1) % 3], phi_head);
+    for (int k = 0; k < n; ++k) out.eta(r.edge(h), k) = phi_head[k] - phi_tail[k];
   }
   return out;
 }
