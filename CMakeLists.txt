@@ -67,9 +67,10 @@ homap_stage(degrade   DEPS homap_maps)                                     # sam
 homap_stage(infer     DEPS homap_maps homap_matching homap_io nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
 homap_stage(result_format DEPS homap_infer nlohmann_json::nlohmann_json PRIVATE_DEPS homap_io fmt::fmt) # result.json, solve files
 homap_stage(fields    DEPS homap_harmonic homap_paths homap_io PRIVATE_DEPS fmt::fmt)                  # harmonic and direction fields transferred by M̄ (Sec. 6.3)
-homap_stage(report    DEPS homap_result_format homap_paths homap_io nlohmann_json::nlohmann_json) # HTML report, exports
 homap_stage(cut_graph DEPS homap_paths homap_maps PRIVATE_DEPS fmt::fmt)     # compatible cut graphs (Sec. 6.4)
 homap_stage(homeomorphism DEPS homap_cut_graph homap_operators PRIVATE_DEPS fmt::fmt) # bijective map A <-> B
+homap_stage(report    DEPS homap_result_format homap_paths homap_io homap_homeomorphism nlohmann_json::nlohmann_json
+                      PRIVATE_DEPS fmt::fmt)                                # HTML report (cut graphs too), exports
 include(report/viewer/viewer.cmake)                                         # three.js viewer bundled into homap_report
 
 add_library(homap INTERFACE)

@@ -1,5 +1,5 @@
 // homap homeomorphism result.json A_MESH B_MESH -o OUT_DIR [--no-homology-constraint] [--root-a V] [--root-b V]
-//                     [--vtpm MAP]
+//                     [--vtpm MAP] [--report OUT.html]
 // Compatible cut graphs and a bijective map A <-> B with the inferred homology map (docs/homeomorphism.md).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -12,13 +12,14 @@
 #include "homap/error.h"
 #include "homap/homeomorphism.h"
 #include "homap/io.h"
+#include "homap/report.h"
 #include "homap/result_format.h"
 
 namespace homap::cli {
 namespace {
 
 struct HomeomorphismArgs {
-  std::string result, mesh_a, mesh_b, output, vtpm;
+  std::string result, mesh_a, mesh_b, output, vtpm, report;
   Index root_a = -1, root_b = -1;
   bool no_constraint = false;
 };
@@ -80,6 +81,10 @@ int run(const HomeomorphismArgs& args) {
   if (args.root_b >= b.num_vertices())
     throw InputError(fmt::format("--root-b {}: {} has {} vertices", args.root_b, args.mesh_b, b.num_vertices()));
 
+  std::vector<std::string> all_inputs = inputs;
+  if (!args.vtpm.empty()) all_inputs.push_back(args.vtpm);
+  if (!args.report.empty()) check_output_path(args.report, all_inputs);  // before the output directory is made
+
   if (!fs::exists(args.output)) {
     std::error_code ec;
     fs::create_directories(args.output, ec);
@@ -89,8 +94,12 @@ int run(const HomeomorphismArgs& args) {
   const std::vector<std::string> files = {out("a_to_b.vtpm"), out("b_to_a.vtpm"), out("a_refined.obj"),
                                           out("b_refined.obj"),  out("loops_a.txt"), out("loops_b.txt"),
                                           out("homeomorphism.json")};
-  std::vector<std::string> all_inputs = inputs;
-  if (!args.vtpm.empty()) all_inputs.push_back(args.vtpm);
+  // Viewer exports (docs/homeomorphism.md "Report and exports"): the cut loops as polylines, the refined meshes
+  // with the checker carried from A as vertex colors.
+  const std::vector<std::string> exports = {out("cut_loops_a.obj"), out("cut_loops_b.obj"), out("cut_loops_a.ply"),
+                                            out("cut_loops_b.ply"), out("a_refined_checker.ply"),
+                                            out("b_refined_checker.ply")};
+  for (const auto& f : exports) check_output_path(f, all_inputs);
   for (const auto& f : files) check_output_path(f, all_inputs);
 
   HomeomorphismOptions options;
@@ -132,16 +141,25 @@ int run(const HomeomorphismArgs& args) {
   summary["min_area_ratio_b"] = h.embedding_b.min_area_ratio;
   summary["seconds"] = {{"cut", h.cut_seconds}, {"embed", h.embed_seconds}, {"locate", h.locate_seconds}};
   write_atomically(out("homeomorphism.json"), [&](std::ostream& o) { o << summary.dump(2) << "\n"; });
+  write_cycles_obj(exports[0], h.cut.a.mesh.surface, h.cut.a.loops);
+  write_cycles_obj(exports[1], h.cut.b.mesh.surface, h.cut.b.loops);
+  write_cycles_ply(exports[2], h.cut.a.mesh.surface, h.cut.a.loops);
+  write_cycles_ply(exports[3], h.cut.b.mesh.surface, h.cut.b.loops);
+  write_mesh_with_colors_ply(exports[4], h.cut.a.mesh.surface, homeomorphism_checker_colors(a, h, true));
+  write_mesh_with_colors_ply(exports[5], h.cut.b.mesh.surface, homeomorphism_checker_colors(a, h, false));
+  if (!args.report.empty()) write_report_html(args.report, homeomorphism_report(result, a, b, h, summary));
   batch.commit();
   if (Log::level > 0) {
     std::cerr << fmt::format("cut graphs: root {} on A, {} on B; boundary word {}; vertices added A {}, B {}\n",
                              h.cut.a.root, h.cut.b.root, h.cut.a.boundary_word, h.cut.a.vertices_added(),
                              h.cut.b.vertices_added());
+    if (!args.report.empty()) std::cerr << "report: " << args.report << "\n";
     if (!h.cut.classes_match)
       std::cerr << "note: without the homology constraint B's loops are not in the classes M h (the map's homology "
                    "map is not M)\n";
     std::cerr << fmt::format("wrote {}/{{a_to_b.vtpm, b_to_a.vtpm, a_refined.obj, b_refined.obj, loops_a.txt, "
-                             "loops_b.txt, homeomorphism.json}} ({:.2f} s cut, {:.2f} s embed, {:.2f} s locate)\n",
+                             "loops_b.txt, homeomorphism.json, cut_loops_{{a,b}}.{{obj,ply}}, {{a,b}}_refined_checker.ply}} ({:.2f} s cut, "
+                             "{:.2f} s embed, {:.2f} s locate)\n",
                              args.output, h.cut_seconds, h.embed_seconds, h.locate_seconds);
   }
   return 0;
@@ -164,6 +182,8 @@ const Registration registration{Command{
                      "root vertex on B (default: the root's image under --vtpm, else the closest vertex in space)")
           ->check(CLI::NonNegativeNumber);
       sub.add_option("--vtpm", args->vtpm, "the input map A -> B (.vtpm), to place B's root");
+      sub.add_option("--report", args->report,
+                     "also write an HTML report: cut loops on A and B, a checkerboard on A carried to B");
       return [args] { return run(*args); };
     }}};
 

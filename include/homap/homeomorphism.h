@@ -48,4 +48,9 @@ Homeomorphism homeomorphism(const Surface& a, const HomologyBasis& basis_a, cons
                             const HomologyBasis& basis_b, const MatrixXi& homology_map,
                             const HomeomorphismOptions& options = {});
 
+/// Every vertex of the refined B (`from_a` false; original vertices first, so the first |V_B| entries are b_to_a)
+/// as a point of the original A, or of the refined A as a point of the original B: the same overlay, extended
+/// to the vertices the refinement added (for textures carried on the refined meshes). NumericalError as there.
+std::vector<SurfacePoint> refined_vertex_images(const Homeomorphism& h, bool from_a);
+
 }  // namespace homap

@@ -11,7 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include "homap/homeomorphism.h"
 #include "homap/infer.h"
+#include "homap/maps.h"
 #include "homap/result_format.h"
 #include "homap/surface.h"
 
@@ -26,6 +28,42 @@ struct ReportField {
   MatrixX3d vectors_a, vectors_b;
   /// Per vertex singularity index numerators (index = value / n; |V| values), empty: none marked on that side.
   Eigen::VectorXi index_a, index_b;
+};
+
+/// A 3D checkerboard over a reference box (docs/report.md "Textures"): the colour of a point p is its position
+/// colour (p normalised in the box, read as RGB, compressed to [0.25, 0.95]) on even cells of a cubic grid of
+/// edge `cell` anchored at `low`, and 0.45 times it on odd cells. Carried by a map (each vertex of B coloured by
+/// the checker at its image on A) it shows where every point goes, and distortion as squeezed cells.
+struct CheckerPattern {
+  Eigen::Vector3d low = Eigen::Vector3d::Zero(), high = Eigen::Vector3d::Ones();  ///< the reference box
+  double cell = 0.1;                                                                ///< cell edge length
+};
+/// The pattern on the bounding box of `reference` (|V| x 3) with `cells` cells along its longest side.
+CheckerPattern checker_pattern(const MatrixX3d& reference, int cells = 12);
+/// RGB (0..255) of the pattern at p (the formula the viewer's shader evaluates per fragment).
+std::array<unsigned char, 3> checker_color(const CheckerPattern& pattern, const Eigen::Vector3d& p);
+
+/// A texture carried by a map: per vertex a point of the pattern's reference space, drawn as the checker
+/// (interpolated per fragment). On A usually the vertex positions, on B the positions of the vertices' images.
+struct ReportTexture {
+  std::string name;  ///< the panel's label; empty = no texture
+  CheckerPattern pattern;
+  MatrixX3d coords_a, coords_b;  ///< |V| x 3 per side; empty: not on that side
+};
+
+/// One side of a curve set: polylines given as points of the displayed surface (consecutive points joined by
+/// straight segments, drawn just off the surface along the interpolated vertex normals).
+struct ReportCurveSide {
+  std::vector<std::vector<SurfacePoint>> curves;
+  std::vector<int> colors;           ///< palette index (cycle_color) per curve; empty: curve k has color k
+  std::vector<SurfacePoint> marks;   ///< points marked by spheres (a root, a layout's nodes)
+};
+/// Polylines on both surfaces with a color per curve, one panel toggle per set: the cut loops of
+/// `homap homeomorphism --report` (the same color for corresponding loops on A and B), or a layout's edges.
+struct ReportCurves {
+  std::string name;     ///< the panel's label
+  bool closed = true;   ///< loops (last point joined to the first) or open paths
+  ReportCurveSide a, b; ///< a side without curves and marks is not drawn
 };
 
 /// Everything the report shows. Only `a`, `b` and `result` are required.
@@ -50,6 +88,12 @@ struct ReportInputs {
   /// The panel's words for the samples and the potentials when they are not an inference's map samples and
   /// harmonic basis potentials (empty: those).
   std::string samples_label, potentials_note;
+  /// Curve sets (one toggle each, shown at load) and a checker texture (shown at load when it has a name).
+  std::vector<ReportCurves> curves;
+  ReportTexture texture;
+  bool cycles_visible = true;  ///< false: the basis / image cycles start hidden (their toggle stays)
+  /// Extra panel sections: title -> flat JSON object of values (e.g. a homeomorphism's summary).
+  std::vector<std::pair<std::string, nlohmann::json>> sections;
 };
 
 /// Writes the report (one HTML file, no network needed to view it), atomically. Throws InputError when the
@@ -68,6 +112,18 @@ ReportInputs inference_report(const InferResult& result, const Surface& a, const
 /// The report of a stored result (read_result); with `potentials`, the periodic potentials of A's harmonic basis
 /// and on B those of the harmonic forms in the classes M̄ e_j the result predicts.
 ReportInputs stored_result_report(const StoredResult& result, const Surface& a, const Surface& b, bool potentials);
+
+/// The report of a homeomorphism (`homap homeomorphism --report`) on the original meshes: the result's panel,
+/// the cut loops of both sides mapped onto the original surfaces (loop k in color k on A and on B, the roots
+/// marked), the checker on A's positions and on B the checker at every vertex's image under b_to_a, the basis
+/// cycles hidden at load, and `summary` (homeomorphism.json) as a panel section.
+ReportInputs homeomorphism_report(const StoredResult& result, const Surface& a, const Surface& b,
+                                  const Homeomorphism& h, const nlohmann::json& summary);
+
+/// Checker colors of a refined mesh of a homeomorphism (`a_side`: A's, by its own positions; else B's, by the
+/// positions of its vertices' images on A, refined_vertex_images), with the pattern of homeomorphism_report.
+std::vector<std::array<unsigned char, 3>> homeomorphism_checker_colors(const Surface& a, const Homeomorphism& h,
+                                                                       bool a_side);
 
 /// The bundled viewer script embedded in every report (three.js + OrbitControls + homap's viewer).
 std::string_view report_viewer_script();
@@ -90,6 +146,11 @@ using VertexField = std::pair<std::string, Eigen::VectorXd>;
 /// values may be NaN (undefined), not infinite.
 void write_mesh_with_scalars_ply(const std::string& path, const Surface& surface,
                                  const std::vector<VertexField>& fields);
+
+/// The mesh as binary little-endian PLY with per-vertex colors (uchar red green blue after float x y z; |V|
+/// colors) and faces as `list uchar int vertex_indices`: MeshLab, Blender, Open3D show the colors.
+void write_mesh_with_colors_ply(const std::string& path, const Surface& surface,
+                                const std::vector<std::array<unsigned char, 3>>& colors);
 
 /// RGB (0..255) of cycle j in the report's palette (distinct for the first 10, golden-angle hues after).
 std::array<unsigned char, 3> cycle_color(int j);

@@ -24,6 +24,7 @@ __all__ = [
     "Result", "read_mesh", "write_mesh", "generate", "homology_basis", "harmonic_basis", "homology_coordinates",
     "shortest_loop_in_class", "cotan_laplacian", "lumped_mass", "laplacian_eigenbasis", "infer", "degrade", "solve",
     "benchmark_instance", "homeomorphism",
+    "checker_colors",
 ] + _fields.__all__
 
 _FAMILIES = {"ring-chain": "ring-chain", "ring_chain": "ring-chain", "plate": "plate"}
@@ -194,6 +195,19 @@ def homeomorphism(VA, FA, VB, FB, result, root_a=None, root_b=None, homology_con
         d = out[side]
         d["loops"] = [_np.array(loop, dtype=_np.int64) for loop in d["loops"]]
     return out
+
+
+def checker_colors(reference_V, points, cells=12):
+    """Colors (n, 3) uint8 of 3D points under the checkerboard of ``homap homeomorphism --report`` and its
+    ``*_refined_checker.ply`` (docs/report.md "Curves and textures"): a position color ramp over the bounding box
+    of ``reference_V`` (A's vertices), darkened on every other cube of ``cells`` cells along its longest side.
+
+    Carried by a map: color every vertex of B by the checker at its image on A, e.g. with ``h = homeomorphism(...)``,
+    ``face, bary = h["b_to_a"]``; ``checker_colors(VA, (VA[FA[face]] * bary[:, :, None]).sum(1))``.
+    """
+    ref = _v.vertices(reference_V, "reference_V")
+    P = _v.real_array(points, "points", (None, 3))
+    return _np.asarray(_homap.checker_colors(ref, P, _v.integer(cells, "cells", 1)), dtype=_np.uint8)
 
 
 # ---- Operators --------------------------------------------------------------------------------------------------

@@ -193,6 +193,16 @@ PYBIND11_MODULE(_homap, m) {
       },
       py::call_guard<py::gil_scoped_release>());
 
+  m.def("checker_colors", [](const MatrixX3d& reference, const MatrixX3d& points, int cells) {
+    const CheckerPattern pattern = checker_pattern(reference, cells);
+    Eigen::Matrix<std::uint8_t, Eigen::Dynamic, 3, Eigen::RowMajor> rgb(points.rows(), 3);
+    for (Index i = 0; i < points.rows(); ++i) {
+      const auto c = checker_color(pattern, points.row(i).transpose());
+      rgb.row(i) << c[0], c[1], c[2];
+    }
+    return rgb;
+  });
+
   m.def(
       "homeomorphism",
       [](const Surface& a, const VertexLoops& basis_a, const Surface& b, const VertexLoops& basis_b,

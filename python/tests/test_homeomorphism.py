@@ -43,3 +43,25 @@ def test_bad_input(pair):
         homap.homeomorphism(V, F, W, F, result, root_b=-1)
     with pytest.raises(ValueError, match="Result"):
         homap.homeomorphism(V, F, W, F, {"homology_map": [[1]]})
+
+
+def test_checker_colors(pair):
+    box = np.array([[0, 0, 0], [1, 1, 1.0]])
+    c = homap.checker_colors(box, [[0.25, 0.25, 0.25], [0.75, 0.25, 0.25], [0.75, 0.75, 0.25]], cells=2)
+    assert c.dtype == np.uint8 and c.shape == (3, 3)
+    ramp = lambda t: round(255 * (0.25 + 0.7 * t))  # noqa: E731  (position color on even cells)
+    assert c[0].tolist() == [ramp(0.25)] * 3
+    assert c[1].tolist() == [round(0.45 * ramp(0.75)), round(0.45 * ramp(0.25)), round(0.45 * ramp(0.25))]
+    assert c[2].tolist() == [ramp(0.75), ramp(0.75), ramp(0.25)]
+    # Carried by the homeomorphism: B's vertices colored by the checker at their images on A.
+    V, F, W, result = pair
+    h = homap.homeomorphism(V, F, W, F, result)
+    face, bary = h["b_to_a"]
+    on_b = homap.checker_colors(V, (V[F[face]] * bary[:, :, None]).sum(1))
+    assert on_b.shape == (len(W), 3) and len({tuple(x) for x in on_b}) > 100
+    with pytest.raises(ValueError, match="points"):
+        homap.checker_colors(V, np.zeros((4, 2)))
+    with pytest.raises(ValueError, match="cells"):
+        homap.checker_colors(V, V, cells=0)
+    with pytest.raises(ValueError, match="not finite"):
+        homap.checker_colors(V, [[0, np.nan, 0]])

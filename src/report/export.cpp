@@ -2,6 +2,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <ostream>
 #include <set>
 
@@ -25,6 +26,30 @@ void put_le(std::ostream& out, T value) {
 
 void put_position(std::ostream& out, const Surface& s, Index v) {
   for (int c = 0; c < 3; ++c) put_le(out, float(s.V()(v, c)));
+}
+
+/// Binary PLY of the mesh: float x y z, then the vertex properties `properties` declares (written per vertex by
+/// `vertex_values`), faces as uchar-counted int lists.
+void write_mesh_ply(const std::string& path, const Surface& surface, const std::string& what,
+                    const std::string& properties, const std::function<void(std::ostream&, Index)>& vertex_values) {
+  write_atomically(
+      path,
+      [&](std::ostream& out) {
+        out << "ply\nformat binary_little_endian 1.0\ncomment homap mesh " << surface.source() << " with " << what
+            << "\nelement vertex " << surface.num_vertices()
+            << "\nproperty float x\nproperty float y\nproperty float z\n"
+            << properties << "element face " << surface.num_faces()
+            << "\nproperty list uchar int vertex_indices\nend_header\n";
+        for (Index v = 0; v < surface.num_vertices(); ++v) {
+          put_position(out, surface, v);
+          vertex_values(out, v);
+        }
+        for (Index f = 0; f < surface.num_faces(); ++f) {
+          put_le(out, std::uint8_t(3));
+          for (int k = 0; k < 3; ++k) put_le(out, std::int32_t(surface.F()(f, k)));
+        }
+      },
+      true);
 }
 
 }  // namespace
@@ -113,24 +138,22 @@ void write_mesh_with_scalars_ply(const std::string& path, const Surface& surface
       if (std::isinf(values[v]))
         throw InputError(path + ": vertex field '" + name + "' is infinite at vertex " + std::to_string(v));
   }
-  write_atomically(
-      path,
-      [&](std::ostream& out) {
-        out << "ply\nformat binary_little_endian 1.0\ncomment homap mesh " << surface.source()
-            << " with per-vertex fields\nelement vertex " << surface.num_vertices()
-            << "\nproperty float x\nproperty float y\nproperty float z\n";
-        for (const auto& field : fields) out << "property float " << field.first << "\n";
-        out << "element face " << surface.num_faces() << "\nproperty list uchar int vertex_indices\nend_header\n";
-        for (Index v = 0; v < surface.num_vertices(); ++v) {
-          put_position(out, surface, v);
-          for (const auto& field : fields) put_le(out, float(field.second[v]));
-        }
-        for (Index f = 0; f < surface.num_faces(); ++f) {
-          put_le(out, std::uint8_t(3));
-          for (int k = 0; k < 3; ++k) put_le(out, std::int32_t(surface.F()(f, k)));
-        }
-      },
-      true);
+  std::string properties;
+  for (const auto& field : fields) properties += "property float " + field.first + "\n";
+  write_mesh_ply(path, surface, "per-vertex fields", properties, [&](std::ostream& out, Index v) {
+    for (const auto& field : fields) put_le(out, float(field.second[v]));
+  });
+}
+
+void write_mesh_with_colors_ply(const std::string& path, const Surface& surface,
+                                const std::vector<std::array<unsigned char, 3>>& colors) {
+  if (Index(colors.size()) != surface.num_vertices())
+    throw InputError(path + ": " + std::to_string(colors.size()) + " vertex colors but " + surface.source() +
+                     " has " + std::to_string(surface.num_vertices()) + " vertices");
+  write_mesh_ply(path, surface, "per-vertex colors", "property uchar red\nproperty uchar green\nproperty uchar blue\n",
+                 [&](std::ostream& out, Index v) {
+                   for (unsigned char c : colors[std::size_t(v)]) put_le(out, c);
+                 });
 }
 
 }  // namespace homap

@@ -11,6 +11,8 @@
 #include "homap/io.h"
 #include "homap/report.h"
 #include "homap/result_format.h"
+#include "report/blobs.h"
+#include "report/overlays.h"
 
 namespace homap {
 namespace report_detail {
@@ -54,35 +56,7 @@ void write_base64(std::ostream& out, const unsigned char* data, size_t n) {
   }
 }
 
-template <class T>
-void to_little_endian(std::vector<T>& values) {
-  if constexpr (std::endian::native == std::endian::big)
-    for (T& x : values) {
-      unsigned char b[sizeof(T)];
-      std::memcpy(b, &x, sizeof(T));
-      std::reverse(b, b + sizeof(T));
-      std::memcpy(&x, b, sizeof(T));
-    }
-}
-
-/// Binary arrays collected while building the metadata; written after it.
-struct Blobs {
-  struct Blob {
-    std::string id, dtype;
-    std::vector<unsigned char> bytes;
-  };
-  std::vector<Blob> list;
-
-  template <class T>
-  json add(std::vector<T> values, const std::string& dtype) {
-    to_little_endian(values);
-    Blob blob{"homap-blob-" + std::to_string(list.size()), dtype, {}};
-    blob.bytes.resize(values.size() * sizeof(T));
-    std::memcpy(blob.bytes.data(), values.data(), blob.bytes.size());
-    list.push_back(std::move(blob));
-    return {{"id", list.back().id}, {"dtype", dtype}, {"count", values.size()}};
-  }
-};
+using report_detail::Blobs;
 
 void validate_field(const ReportField& field, size_t j, const Surface& a, const Surface& b) {
   const std::string what = "report: field " + std::to_string(j) + (field.name.empty() ? "" : " (" + field.name + ")");
@@ -141,6 +115,7 @@ void validate(const ReportInputs& in) {
     throw InputError("report: " + std::to_string(in.potentials_a.cols()) + " potentials on A but " +
                      std::to_string(in.potentials_b.cols()) + " on B (column j on A is carried to column j on B)");
   for (size_t j = 0; j < in.fields.size(); ++j) validate_field(in.fields[j], j, *in.a, *in.b);
+  report_detail::validate_overlays(in);
 }
 
 json surface_meta(const Surface& s, const std::vector<Eigen::Vector3d>& samples, const Eigen::MatrixXd& potentials,
@@ -242,7 +217,7 @@ void write_report_html(std::ostream& out, const ReportInputs& in) {
   const int g = in.result["genus"].get<int>();
   Blobs blobs;
   json palette = json::array();
-  for (int j = 0; j < 2 * g; ++j) {
+  for (int j = 0; j < std::max(2 * g, report_detail::curve_palette_size(in)); ++j) {
     const auto c = cycle_color(j);
     palette.push_back({c[0], c[1], c[2]});
   }
@@ -260,6 +235,7 @@ void write_report_html(std::ostream& out, const ReportInputs& in) {
                      {"image_cycles_b", image_cycles}};
   // Only reports that have them carry these keys (a report without fields is the same as before they existed).
   if (!in.fields.empty()) meta["fields"] = fields_meta(in.fields, blobs);
+  report_detail::add_overlays_meta(in, meta, blobs);
   if (!in.samples_label.empty() || !in.potentials_note.empty())
     meta["labels"] = {{"samples", in.samples_label}, {"potentials", in.potentials_note}};
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"

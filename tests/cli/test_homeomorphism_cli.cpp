@@ -1,9 +1,12 @@
 // `homap homeomorphism` end to end on the bundled example (a handle-twisting map): the produced A -> B map
 // re-infers the same M through `homap infer --vtpm`, the unconstrained construction loses the twist, the loop
-// files read back as `--loops-a` files, and every bad-input path exits 2 leaving nothing behind.
+// files read back as `--loops-a` files, the viewer exports (cut loops as OBJ/PLY polylines, refined meshes with
+// checker colors) and the --report HTML parse back and match the loops, and every bad-input path exits 2
+// leaving nothing behind.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_harness.h"
@@ -16,6 +19,35 @@ namespace homap {
 namespace {
 
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(test::read_text(p)); }
+
+/// The JSON meta block of an HTML report (docs/report.md "File layout").
+nlohmann::json report_meta(const fs::path& p) {
+  const std::string html = test::read_text(p), tag = "id=\"homap-meta\">";
+  const std::size_t start = html.find(tag) + tag.size();
+  std::string text = html.substr(start, html.find("</script>", start) - start);
+  for (std::size_t at; (at = text.find("<\\/")) != std::string::npos;) text.replace(at, 3, "</");
+  return nlohmann::json::parse(text);
+}
+
+/// The `l` elements of an OBJ as index lists (homap's mesh reader skips them).
+std::vector<std::vector<long>> obj_lines(const fs::path& p) {
+  std::istringstream in(test::read_text(p));
+  std::vector<std::vector<long>> lines;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream tokens(line);
+    std::string tag;
+    if (!(tokens >> tag) || tag != "l") continue;
+    lines.emplace_back();
+    for (long i; tokens >> i;) lines.back().push_back(i);
+  }
+  return lines;
+}
+
+/// "element NAME COUNT" and "property TYPE NAME" lines of a PLY header.
+std::string ply_header(const fs::path& p) {
+  const std::string data = test::read_text(p);
+  return data.substr(0, data.find("end_header"));
+}
 
 class HomeomorphismCli : public ::testing::Test {
  protected:
@@ -70,6 +102,83 @@ TEST_F(HomeomorphismCli, ProducedMapCarriesTheTwistAndThePlainOneLosesIt) {
             0);
   EXPECT_NE(read_json(dir_ / "plain.json")["homology_map"], m) << "plain shortest loops should lose the twist";
   EXPECT_FALSE(read_json(dir_ / "plain" / "homeomorphism.json")["classes_match"].get<bool>());
+}
+
+TEST_F(HomeomorphismCli, ReportAndExportsMatchTheLoops) {
+  const fs::path out = dir_ / "views";
+  const auto r = run(homeo("--vtpm " + file("twist.vtpm") + " -o " + out.string() + " --report " +
+                           file("homeo.html") + " -q"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Surface refined[2] = {read_surface((out / "a_refined.obj").string()),
+                              read_surface((out / "b_refined.obj").string())};
+  const std::vector<std::vector<Index>> loops[2] = {read_vertex_loops((out / "loops_a.txt").string()),
+                                                    read_vertex_loops((out / "loops_b.txt").string())};
+  const auto summary = read_json(out / "homeomorphism.json");
+  const nlohmann::json meta = report_meta(dir_ / "homeo.html");
+  for (int s = 0; s < 2; ++s) {
+    const std::string side = s ? "b" : "a";
+    SCOPED_TRACE(side);
+    ASSERT_EQ(loops[s].size(), 4u);
+    std::size_t points = 0;
+    for (const auto& loop : loops[s]) points += loop.size();
+    // OBJ: one closed `l` per loop over its own `v` lines, at the refined mesh's vertex positions.
+    const fs::path obj = out / ("cut_loops_" + side + ".obj");
+    const MeshArrays polylines = read_mesh_arrays(obj.string());
+    EXPECT_EQ(std::size_t(polylines.V.rows()), points);
+    EXPECT_EQ(polylines.F.rows(), 0);
+    const auto lines = obj_lines(obj);
+    ASSERT_EQ(lines.size(), loops[s].size());
+    long first = 1;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      ASSERT_EQ(lines[k].size(), loops[s][k].size() + 1);
+      EXPECT_EQ(lines[k].front(), lines[k].back());
+      for (std::size_t i = 0; i < loops[s][k].size(); ++i)
+        EXPECT_LT((polylines.V.row(lines[k][i] - 1) - refined[s].V().row(loops[s][k][i])).norm(), 1e-7);
+      first += long(loops[s][k].size());
+    }
+    EXPECT_EQ(std::size_t(first - 1), points);
+    // PLY: the same points, one edge per loop segment.
+    const fs::path ply = out / ("cut_loops_" + side + ".ply");
+    EXPECT_EQ(std::size_t(read_mesh_arrays(ply.string()).V.rows()), points);
+    EXPECT_NE(ply_header(ply).find("element edge " + std::to_string(points) + "\n"), std::string::npos);
+    // The refined mesh with checker colors reads back to the refined mesh's V (float precision) and F.
+    const fs::path checker = out / (side + "_refined_checker.ply");
+    const MeshArrays m = read_mesh_arrays(checker.string());
+    EXPECT_EQ(m.F, refined[s].F());
+    ASSERT_EQ(m.V.rows(), refined[s].num_vertices());
+    EXPECT_LT((m.V - refined[s].V()).cwiseAbs().maxCoeff(), 1e-6 * refined[s].bounding_box_diagonal());
+    EXPECT_NE(ply_header(checker).find("property uchar red\nproperty uchar green\nproperty uchar blue\n"),
+              std::string::npos);
+    // The report draws the same loops (a curve set with one curve of each loop's length per side, root marked).
+    const auto& curves = meta["curves"][0][side];
+    ASSERT_EQ(curves["lengths"].size(), loops[s].size());
+    for (std::size_t k = 0; k < loops[s].size(); ++k) EXPECT_EQ(curves["lengths"][k], loops[s][k].size());
+    EXPECT_EQ(curves["colors"], nlohmann::json({0, 1, 2, 3}));
+    EXPECT_EQ(curves["mark_count"], 1);
+    EXPECT_EQ(meta["texture"][side]["count"], 3 * read_surface(file(s ? "B.obj" : "A.obj")).num_vertices());
+  }
+  EXPECT_EQ(meta["sections"][0]["values"], summary);
+  EXPECT_EQ(meta["cycles_visible"], false);
+  EXPECT_EQ(meta["result"]["homology_map"], read_json(dir_ / "result.json")["homology_map"]);
+}
+
+TEST_F(HomeomorphismCli, BadReportPathExitsTwoAndWritesNothing) {
+  fs::create_directories(dir_ / "a_directory");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {file("no_such_dir/report.html"), "no_such_dir"},
+      {(dir_ / "a_directory").string(), "a_directory"},
+      {file("A.obj"), "A.obj"},
+  };
+  for (const auto& [report, message] : cases) {
+    SCOPED_TRACE(report);
+    const auto r = run(homeo("-o " + file("bad_report") + " --report " + report));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "bad_report")) << "the output directory was created";
+    EXPECT_FALSE(fs::exists(dir_ / "no_such_dir"));
+  }
+  EXPECT_TRUE(fs::is_directory(dir_ / "a_directory"));
+  EXPECT_GT(fs::file_size(dir_ / "A.obj"), 0u);
 }
 
 TEST_F(HomeomorphismCli, BadInputExitsTwoAndWritesNothing) {

@@ -1,6 +1,7 @@
 # Node.js tests of the report: the committed viewer bundle matches its sources (npm ci + esbuild), and browser
 # tests (headless Debian Chromium + playwright-core from report/viewer's lockfile). Screenshots:
-# <build>/report-browser/*.png, <build>/report-browser-infer/*.png and <build>/report-browser-field/*.png.
+# <build>/report-browser/*.png, <build>/report-browser-infer/*.png, <build>/report-browser-field/*.png and
+# <build>/report-browser-homeomorphism/*.png.
 if(NOT HOMAP_NODE OR NOT HOMAP_NPM)
   message(STATUS "Node.js/npm not found: report viewer bundle and browser tests skipped (scripts/test.sh)")
   return()
@@ -23,6 +24,8 @@ add_test(NAME report_browser_infer COMMAND ${HOMAP_NODE} ${CMAKE_CURRENT_LIST_DI
                                            --out ${CMAKE_BINARY_DIR}/report-browser-infer --infer)
 add_test(NAME report_browser_field COMMAND ${HOMAP_NODE} ${CMAKE_CURRENT_LIST_DIR}/browser_test.mjs ${_browser_args}
                                            --out ${CMAKE_BINARY_DIR}/report-browser-field --field)
+add_test(NAME report_browser_homeomorphism COMMAND ${HOMAP_NODE} ${CMAKE_CURRENT_LIST_DIR}/browser_test.mjs ${_browser_args}
+                                                   --out ${CMAKE_BINARY_DIR}/report-browser-homeomorphism --homeomorphism)
 # One Chromium at a time (2 cores; SwiftShader renders on the CPU), and no concurrent npm ci fallback.
-set_tests_properties(report_browser report_browser_infer report_browser_field PROPERTIES LABELS "report;browser" TIMEOUT 600
+set_tests_properties(report_browser report_browser_infer report_browser_field report_browser_homeomorphism PROPERTIES LABELS "report;browser" TIMEOUT 600
                      RESOURCE_LOCK homap_chromium)

@@ -7,6 +7,7 @@
 //   --viewer-build: where CMake ran `npm ci` (playwright-core is installed there if missing)
 //   --infer: test the report of `homap example` + `homap infer --report` instead of hand-made results
 //   --field: test the report of `homap field --report` (harmonic + 4-direction field on the example)
+//   --homeomorphism: test the report of `homap homeomorphism --report` (cut loops, carried checker texture)
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
@@ -16,7 +17,7 @@ import path from 'node:path';
 const args = {};
 for (let i = 2; i < process.argv.length; ++i) {
   const key = process.argv[i].replace(/^--/, '');
-  if (key === 'infer' || key === 'field') args[key] = true;
+  if (key === 'infer' || key === 'field' || key === 'homeomorphism') args[key] = true;
   else args[key] = process.argv[++i];
 }
 for (const key of ['homap', 'out', 'viewer-build', 'viewer-source'])
@@ -143,6 +144,35 @@ function fieldCase() {
   const lines = JSON.parse(fs.readFileSync(path.join(linesOut, 'field.json'), 'utf8'));
   return [{ name: 'report_field', result, imageCycles: true, potentials: true, field: { summary, vectors } },
     { name: 'report_field_lines', result, imageCycles: false, potentials: false, field: { summary: lines, lines: true } }];
+}
+
+/// `homap homeomorphism --report` on the example (handle twist), with its loop files and checker PLYs.
+function homeomorphismCase() {
+  const dir = path.join(out, 'example');
+  homap('example', '--out', dir);
+  const [meshA, meshB, vtpm, resultPath] = [path.join(dir, 'A.obj'), path.join(dir, 'B.obj'), path.join(dir, 'twist.vtpm'), path.join(out, 'result.json')];
+  homap('infer', meshA, meshB, '--vtpm', vtpm, '-o', resultPath, '--quiet');
+  const homeo = path.join(out, 'homeomorphism');
+  homap('homeomorphism', resultPath, meshA, meshB, '--vtpm', vtpm, '-o', homeo, '--report', path.join(out, 'report_homeomorphism.html'), '-q');
+  const loops = (side) => fs.readFileSync(path.join(homeo, `loops_${side}.txt`), 'utf8').split('\n')
+    .filter((l) => l.trim() && !l.startsWith('#')).map((l) => l.trim().split(/\s+/).map(Number));
+  const objVertex = (file, v) => fs.readFileSync(file, 'utf8').split('\n').filter((l) => l.startsWith('v '))[v].slice(2).trim().split(/\s+/).map(Number);
+  const summary = JSON.parse(fs.readFileSync(path.join(homeo, 'homeomorphism.json'), 'utf8'));
+  const result = JSON.parse(fs.readFileSync(resultPath, 'utf8'));
+  return [{ name: 'report_homeomorphism', result, imageCycles: false, potentials: false, cyclesHidden: true,
+    homeomorphism: { summary, loops: { a: loops('a'), b: loops('b') }, roots: { a: objVertex(meshA, summary.root_a), b: objVertex(meshB, summary.root_b) },
+      colorsB: plyVertexColors(path.join(homeo, 'b_refined_checker.ply')) } }];
+}
+
+/// The per-vertex red green blue of a binary PLY written by write_mesh_with_colors_ply (float x y z, uchar rgb).
+function plyVertexColors(file) {
+  const data = fs.readFileSync(file);
+  const end = data.indexOf('end_header\n') + 'end_header\n'.length;
+  const header = data.subarray(0, end).toString('latin1');
+  if (!/property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nelement face/.test(header))
+    throw new Error(`${file}: unexpected PLY header`);
+  const count = Number(/element vertex (\d+)/.exec(header)[1]);
+  return Array.from({ length: count }, (_, v) => [0, 1, 2].map((c) => data[end + 15 * v + 12 + c]));
 }
 
 // ---------------------------------------------------------------------------------------------- browser
@@ -284,6 +314,83 @@ async function testFields(page, c) {
   await settle(page);
 }
 
+/// Fraction of strongly colored pixels (max - min channel > 40): the checker texture colors the surface.
+function colorfulness(id) {
+  const src = document.getElementById(id);
+  const c = document.createElement('canvas');
+  c.width = src.width; c.height = src.height;
+  const ctx = c.getContext('2d');
+  ctx.drawImage(src, 0, 0);
+  const d = ctx.getImageData(0, 0, c.width, c.height).data;
+  let count = 0;
+  for (let i = 0; i < d.length; i += 4) if (Math.max(d[i], d[i + 1], d[i + 2]) - Math.min(d[i], d[i + 1], d[i + 2]) > 40) count += 1;
+  return count / (d.length / 4);
+}
+
+/// The homeomorphism report: the cut loops drawn on both sides in matching colors with the roots marked, the
+/// checker texture on both (B's = the colors of b_refined_checker.ply), toggles for both.
+async function testHomeomorphism(page, c) {
+  const { summary, loops, roots, colorsB } = c.homeomorphism;
+  const n = 2 * c.result.genus;
+  const r = await page.evaluate(() => {
+    const v = window.homapViewer;
+    const markAt = (s) => {
+      const m = v.views[s].curveGroups[0].children.find((o) => o.userData.homapKind === 'curve-marks');
+      const mat = new Float32Array(16);
+      m.instanceMatrix.array.slice(0, 16).forEach((x, i) => { mat[i] = x; });
+      return [mat[12], mat[13], mat[14]];
+    };
+    return { sets: v.curveSetCount, lengths: ['a', 'b'].map((s) => v.meta.curves[0][s].lengths),
+      drawn: ['a', 'b'].map((s) => v.curveCount(s, 0)), colors: ['a', 'b'].map((s) => v.curveColors(s, 0)),
+      marks: ['a', 'b'].map((s) => v.markCount(s, 0)), markAt: ['a', 'b'].map(markAt),
+      cycles: ['a', 'b'].map((s) => v.cycleCount(s)), section: document.querySelector('#section-0 td[data-key=root_a]')?.textContent,
+      toggles: ['show-curves-0', 'show-texture', 'show-cycles'].map((id) => document.getElementById(id)?.checked) };
+  });
+  check(r.sets === 1 && JSON.stringify(r.lengths) === JSON.stringify([loops.a.map((l) => l.length), loops.b.map((l) => l.length)]),
+    `one curve set, lengths = loops_a/b.txt ${JSON.stringify(r.lengths)}`);
+  check(r.drawn[0] === n && r.drawn[1] === n, `${n} cut loops drawn on each side (${r.drawn})`);
+  check(JSON.stringify(r.colors[0]) === JSON.stringify([...Array(n).keys()]) && JSON.stringify(r.colors[1]) === JSON.stringify(r.colors[0]),
+    `loop k in color k on A and on B ${JSON.stringify(r.colors)}`);
+  const off = ['a', 'b'].map((s, k) => Math.hypot(...r.markAt[k].map((x, i) => x - roots[s][i])));
+  check(r.marks[0] === 1 && r.marks[1] === 1 && off.every((d) => d < 1e-4), `the roots marked (${r.marks}; off by ${off.map((d) => d.toExponential(1))})`);
+  check(r.cycles[0] === 0 && r.cycles[1] === 0 && JSON.stringify(r.toggles) === '[true,true,false]',
+    `basis cycles hidden at load, loops and texture on ${JSON.stringify(r.toggles)}`);
+  check(Number(r.section) === summary.root_a, `panel section shows homeomorphism.json (root_a ${r.section})`);
+
+  // The texture: B's coordinates give, through the viewer's checker, the colors of b_refined_checker.ply.
+  const viewerColors = await page.evaluate(() => {
+    const v = window.homapViewer, t = v.textureCoords('b');
+    return Array.from({ length: t.length / 3 }, (_, i) => v.checkerColor([t[3 * i], t[3 * i + 1], t[3 * i + 2]]));
+  });
+  const same = viewerColors.filter((col, v) => col.every((x, k) => x === colorsB[v][k])).length;
+  check(viewerColors.length === c.result.meshes.b.vertices && same >= 0.999 * viewerColors.length,
+    `B's checker colors = b_refined_checker.ply on ${same} of ${viewerColors.length} vertices`);
+  const distinct = new Set(viewerColors.map((col) => col.join())).size;
+  check(distinct > 100, `B's checker is not constant (${distinct} colors)`);
+
+  const colorful = async () => Promise.all(['canvas-a', 'canvas-b'].map((id) => page.evaluate(colorfulness, id)));
+  const withTexture = await colorful();
+  await page.screenshot({ path: path.join(out, `${c.name}_texture.png`) });
+  await page.evaluate(() => window.homapViewer.setTextureVisible(false));
+  await settle(page);
+  const plain = await colorful();
+  check(withTexture.every((x, k) => x > 0.05 && x > 3 * plain[k]),
+    `checker colors the surfaces (colored pixels A ${(100 * withTexture[0]).toFixed(1)}% / B ${(100 * withTexture[1]).toFixed(1)}%, without ${(100 * plain[0]).toFixed(1)}% / ${(100 * plain[1]).toFixed(1)}%)`);
+  // Without the texture only the loops are palette-colored: toggling them off removes those pixels.
+  const loopPixels = async () => Promise.all(['canvas-a', 'canvas-b'].map(async (id) => (await page.evaluate(canvasStats, id)).cycle));
+  const on = await loopPixels();
+  await page.evaluate(() => window.homapViewer.setCurvesVisible(0, false));
+  await settle(page);
+  const hidden = await loopPixels();
+  const drawnOff = await page.evaluate(() => ['a', 'b'].map((s) => window.homapViewer.curveCount(s, 0)));
+  check(on.every((x, k) => x > 0.001 && hidden[k] < 0.3 * x) && drawnOff.every((x) => x === 0),
+    `loop pixels on A ${(100 * on[0]).toFixed(2)}% / B ${(100 * on[1]).toFixed(2)}%, toggled off ${(100 * hidden[0]).toFixed(2)}% / ${(100 * hidden[1]).toFixed(2)}%`);
+  await page.evaluate(() => { window.homapViewer.setCurvesVisible(0, true); window.homapViewer.setTextureVisible(true); window.homapViewer.setCyclesVisible(true); });
+  await settle(page);
+  const cycles = await page.evaluate(() => ['a', 'b'].map((s) => window.homapViewer.cycleCount(s)));
+  check(cycles[0] === n && cycles[1] === n, `basis cycles toggle on (${cycles})`);
+}
+
 async function testReport(browser, c) {
   const file = path.join(out, `${c.name}.html`);
   const size = fs.statSync(file).size;
@@ -309,7 +416,8 @@ async function testReport(browser, c) {
     check(s.foreground > 0.05, `canvas ${side} shows the surface (${(100 * s.foreground).toFixed(1)}% non-background)`);
     check(s.cycle > 0.001, `canvas ${side} shows colored cycles (${(100 * s.cycle).toFixed(2)}% palette pixels)`);
     const count = await page.evaluate((sd) => window.homapViewer.cycleCount(sd), side);
-    check(count === n, `${n} cycle objects on ${side.toUpperCase()} (found ${count})`);
+    if (c.cyclesHidden) check(count === 0, `cycles hidden at load on ${side.toUpperCase()}`);
+    else check(count === n, `${n} cycle objects on ${side.toUpperCase()} (found ${count})`);
   }
 
   // The panel shows the numbers of result.json.
@@ -362,7 +470,8 @@ async function testReport(browser, c) {
   }
   await page.screenshot({ path: path.join(out, `${c.name}.png`) });
   if (c.field) await testFields(page, c);
-  else {
+  if (c.homeomorphism) await testHomeomorphism(page, c);
+  if (!c.field) {
     const extra = await page.evaluate(() => ({ fields: window.homapViewer.fieldCount, toggles: document.querySelectorAll('[id^=show-field]').length,
       meta: 'fields' in window.homapViewer.meta || 'labels' in window.homapViewer.meta }));
     check(extra.fields === 0 && extra.toggles === 0 && !extra.meta, 'no fields: no field keys in the meta, no field toggles');
@@ -421,7 +530,7 @@ async function testReport(browser, c) {
 const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'homap-chromium-'));
 let browser;
 try {
-  const cases = args.field ? fieldCase() : args.infer ? inferCase() : handMadeCase();
+  const cases = args.homeomorphism ? homeomorphismCase() : args.field ? fieldCase() : args.infer ? inferCase() : handMadeCase();
   browser = await chromium.launchPersistentContext(userDataDir, {
     executablePath: chromiumPath, headless: true,
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',

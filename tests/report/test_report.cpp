@@ -394,6 +394,26 @@ TEST(Exports, MeshWithScalarsParsesBack) {
   }
 }
 
+TEST(Exports, MeshWithColorsParsesBack) {
+  Fixture fx;
+  std::vector<std::array<unsigned char, 3>> colors(std::size_t(fx.b.num_vertices()));
+  for (std::size_t v = 0; v < colors.size(); ++v)
+    colors[v] = {(unsigned char)(v % 256), (unsigned char)(255 - v % 200), (unsigned char)(7 * v % 256)};
+  const std::string path = temp_path("colors.ply");
+  write_mesh_with_colors_ply(path, fx.b, colors);
+  const MeshArrays m = read_mesh_arrays(path);  // homap's reader skips the color properties
+  EXPECT_EQ(m.F, fx.b.F());
+  EXPECT_LT((m.V - fx.b.V()).cwiseAbs().maxCoeff(), 1e-6);
+  const std::string data = slurp(path);
+  const PlyHeader h = ply_header(data);
+  EXPECT_EQ(h.properties[0], (std::vector<std::string>{"x", "y", "z", "red", "green", "blue"}));
+  ASSERT_EQ(data.size(), h.body + std::size_t(fx.b.num_vertices()) * 15 + std::size_t(fx.b.num_faces()) * 13);
+  for (std::size_t v = 0; v < colors.size(); ++v) {
+    size_t offset = h.body + v * 15 + 12;
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(read_at<unsigned char>(data, offset), colors[v][c]) << "vertex " << v;
+  }
+}
+
 TEST(Exports, BadInputs) {
   Fixture fx;
   const std::string path = temp_path("bad.obj");
@@ -419,6 +439,7 @@ TEST(Exports, BadInputs) {
   Eigen::VectorXd inf = ok;
   inf[9] = -INFINITY;
   expect([&] { write_mesh_with_scalars_ply(path, fx.a, {{"phi", inf}}); }, "infinite at vertex 9");
+  expect([&] { write_mesh_with_colors_ply(path, fx.a, {{1, 2, 3}}); }, "1 vertex colors but grid_torus has");
 }
 
 TEST(Exports, PaletteIsDistinct) {

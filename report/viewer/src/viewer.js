@@ -1,5 +1,6 @@
 // homap report viewer: reads the JSON metadata and base64 binary arrays embedded in the page and shows A and B
-// side by side with their cycles, samples, periodic potentials and fields, plus the matrices of the result.
+// side by side with their cycles, samples, periodic potentials, fields, curve sets and a carried checker
+// texture, plus the matrices of the result.
 // Bundled with three.js into one IIFE by build.mjs and inlined into every report by the C++ writer.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -8,12 +9,15 @@ import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import css from './viewer.css';
 import { fieldColor, fieldGlyphs, glyphKind, indexText, SIGN_COLORS, singularitySpheres } from './fields.js';
+import { CHECKER_GLSL, checkerColor, curveGroup, MARK_COLOR } from './curves.js';
 
 const meta = JSON.parse(document.getElementById('homap-meta').textContent);
 const result = meta.result;
 const n = 2 * result.genus;
 const fields = meta.fields ?? [];  // only in reports with fields (homap field --report)
 const labels = meta.labels ?? {};
+const curveSets = meta.curves ?? [];  // only in reports with curves (homap homeomorphism --report)
+const texture = meta.texture ?? null;
 
 // ---------- embedded binary arrays ----------
 function decodeBlob(desc) {
@@ -88,32 +92,39 @@ app.append(h('main', {}, viewsEl, panel));
 // ---------- rendering ----------
 const surfaceVertexShader = /* glsl */`
 attribute vec2 zfield;
+attribute vec3 tcoord;
 varying vec3 vNormal;
 varying vec3 vViewPosition;
 varying vec2 vZ;
+varying vec3 vT;
 void main() {
   vNormal = normalize(normalMatrix * normal);
   vZ = zfield;
+  vT = tcoord;
   vec4 mv = modelViewMatrix * vec4(position, 1.0);
   vViewPosition = mv.xyz;
   gl_Position = projectionMatrix * mv;
 }`;
 // Potentials arrive as unit vectors z = exp(2πiφ) per vertex, so interpolation never sees φ's integer jumps;
-// the angle is recovered per fragment. mode 0: plain, 1: cyclic color, 2: isolines φ ∈ Z/isolines.
+// the angle is recovered per fragment. mode 0: plain, 1: cyclic color, 2: isolines φ ∈ Z/isolines. With
+// textureOn the plain color is the checker at the interpolated texture coordinate (curves.js).
 const surfaceFragmentShader = /* glsl */`
 uniform int mode;
+uniform int textureOn;
 uniform float isolines;
 uniform vec3 baseColor;
 varying vec3 vNormal;
 varying vec3 vViewPosition;
 varying vec2 vZ;
+varying vec3 vT;
+${CHECKER_GLSL}
 vec3 cyclic(float t) { return 0.55 + 0.45 * cos(6.2831853 * (t + vec3(0.0, 0.3333, 0.6667))); }
 void main() {
   vec3 normal = normalize(vNormal);
   vec3 toEye = normalize(-vViewPosition);
   float lambert = abs(dot(normal, toEye));
   float light = 0.3 + 0.7 * lambert + 0.15 * pow(lambert, 24.0);
-  vec3 color = baseColor;
+  vec3 color = textureOn == 1 ? checker(vT) : baseColor;
   if (mode > 0) {
     if (length(vZ) < 0.15) {
       color = vec3(0.55);
@@ -169,11 +180,16 @@ class View {
     this.triangles = triangles;
     this.zfield = new THREE.BufferAttribute(new Float32Array(2 * info.vertices), 2);
     geometry.setAttribute('zfield', this.zfield);
+    this.textureCoords = texture ? decodeBlob(texture[side]) : null;
+    geometry.setAttribute('tcoord', new THREE.BufferAttribute(this.textureCoords || new Float32Array(3 * info.vertices), 3));
     geometry.computeBoundingSphere();
     this.material = new THREE.ShaderMaterial({
       vertexShader: surfaceVertexShader,
       fragmentShader: surfaceFragmentShader,
-      uniforms: { mode: { value: 0 }, isolines: { value: 8 }, baseColor: { value: new THREE.Color(0.86, 0.86, 0.84) } },
+      uniforms: { mode: { value: 0 }, isolines: { value: 8 }, baseColor: { value: new THREE.Color(0.86, 0.86, 0.84) },
+        textureOn: { value: this.textureCoords ? 1 : 0 }, checkCell: { value: texture ? texture.cell : 1 },
+        checkLow: { value: new THREE.Vector3(...(texture ? texture.low : [0, 0, 0])) },
+        checkHigh: { value: new THREE.Vector3(...(texture ? texture.high : [1, 1, 1])) } },
       side: THREE.DoubleSide,
       polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
     });
@@ -192,6 +208,14 @@ class View {
     const samples = decodeBlob(info.samples);
     if (samples) this.addSamples(samples);
     this.fieldGroups = fields.map((field, j) => this.addField(field, j));
+    this.curveGroups = curveSets.map((set) => {
+      const desc = set[side];
+      if (!desc) return null;
+      const group = curveGroup(desc, decodeBlob(desc.points), decodeBlob(desc.normals), decodeBlob(desc.marks), set.closed, rgb,
+        0.018 * this.mesh.geometry.boundingSphere.radius);
+      this.root.add(group);
+      return group;
+    });
     this.resetCamera();
     new ResizeObserver(() => this.resize()).observe(this.el);
     this.resize();
@@ -326,6 +350,7 @@ class View {
 const viewer = {
   meta, result, linked: true, syncing: false, ready: false,
   views: {}, viewList: [],
+  curveSetCount: curveSets.length,
   cycleCount(side) {
     let count = 0;
     this.views[side].scene.traverse((o) => { if (o.userData && o.userData.homapKind === 'cycle' && o.visible && o.parent.visible) count += 1; });
@@ -355,19 +380,35 @@ function imageReadout(j) {  // f_*[a_j] = Σ_i M_ij [b_i]
   return terms.length ? terms : ['0'];
 }
 
+// The cycles' legends go into their own box per view, hidden with the cycles.
+for (const v of viewer.viewList) { v.cycleLegend = h('div', { class: 'cycle-legend' }); v.legend.append(v.cycleLegend); }
 result.basis_a.forEach((loop, j) => A.addCycle(loop, j, { label: `a${j + 1}` }));
-A.legend.append(h('div', {}, h('b', {}, 'Basis cycles of A: '),
+A.cycleLegend.append(h('div', {}, h('b', {}, 'Basis cycles of A: '),
   ...result.basis_a.map((_, j) => h('span', { style: { marginRight: '8px' } }, swatch(j), ...sub('a', j)))));
 const imageCycles = meta.image_cycles_b;
 if (imageCycles) {
   imageCycles.forEach((loop, j) => B.addCycle(loop, j, { label: `f*[a${j + 1}]` }));
-  B.legend.append(h('div', {}, h('b', {}, 'Images: '), 'same color as on A = a representative cycle of f', h('sub', {}, '*'), '[a', h('sub', {}, 'j'), ']'),
+  B.cycleLegend.append(h('div', {}, h('b', {}, 'Images: '), 'same color as on A = a representative cycle of f', h('sub', {}, '*'), '[a', h('sub', {}, 'j'), ']'),
     h('div', {}, ...imageCycles.map((_, j) => h('span', { style: { marginRight: '8px' } }, swatch(j), 'f', h('sub', {}, '*'), '[a', h('sub', {}, String(j + 1)), ']'))));
 } else {
   result.basis_b.forEach((loop, i) => B.addCycle(loop, i, { dashed: true, label: `b${i + 1}` }));
-  B.legend.append(h('div', {}, h('b', {}, 'Dashed: B\u2019s own basis cycles b', h('sub', {}, 'i'), ' (no image cycles given); '), 'images read from M:'),
+  B.cycleLegend.append(h('div', {}, h('b', {}, 'Dashed: B\u2019s own basis cycles b', h('sub', {}, 'i'), ' (no image cycles given); '), 'images read from M:'),
     ...result.basis_a.map((_, j) => h('div', { class: 'readout', 'data-j': j }, swatch(j), 'f', h('sub', {}, '*'), '[a', h('sub', {}, String(j + 1)), '] = ', ...imageReadout(j))));
 }
+
+// ---------- curve sets and texture: legends ----------
+const markDot = () => h('span', { class: 'dot', style: { background: `rgb(${MARK_COLOR.join(',')})` } });
+for (const view of viewer.viewList) {
+  curveSets.forEach((set, j) => {
+    const desc = set[view.side];
+    if (!desc) return;
+    view.legend.append(h('div', { class: 'curve-legend', 'data-set': j }, h('b', {}, `${set.name}: `),
+      ...desc.colors.map((c, k) => h('span', { style: { marginRight: '8px' } }, swatch(c), String(k))),
+      desc.mark_count ? [markDot(), ` ${desc.mark_count} marked`] : ''));
+  });
+  if (view.textureCoords) view.legend.append(h('div', { class: 'texture-legend' }, h('b', {}, 'Texture: '), texture.name));
+}
+if (meta.cycles_visible === false) for (const v of viewer.viewList) { v.cycleGroup.visible = false; v.cycleLegend.style.display = 'none'; }
 
 // ---------- fields: legends ----------
 const fieldSwatch = (j) => h('span', { class: 'swatch', style: { background: `rgb(${fieldColor(j).join(',')})` } });
@@ -413,7 +454,34 @@ viewer.setPotentials = (mode, j = 0, isolines = 8) => {
 const hasSamples = !!(A.samples || B.samples);
 const samplesLabel = labels.samples || 'map samples';
 viewer.setSamplesVisible = (on) => { for (const v of viewer.viewList) if (v.samples) v.samples.visible = on; renderAll(); };
-viewer.setCyclesVisible = (on) => { for (const v of viewer.viewList) v.cycleGroup.visible = on; renderAll(); };
+viewer.setCyclesVisible = (on) => {
+  for (const v of viewer.viewList) { v.cycleGroup.visible = on; v.cycleLegend.style.display = on ? '' : 'none'; }
+  const box = document.getElementById('show-cycles');
+  if (box) box.checked = on;
+  renderAll();
+};
+/// Curves (and marked points) of set j drawn on a side (0 while the set is hidden or not on that side).
+const curvePart = (side, j) => { const g = viewer.views[side].curveGroups[j]; return g && g.visible ? g : null; };
+viewer.curveCount = (side, j) => curvePart(side, j)?.children.filter((o) => o.userData.homapKind === 'curve').length ?? 0;
+viewer.curveColors = (side, j) => viewer.views[side].curveGroups[j]?.children.filter((o) => o.userData.homapKind === 'curve').map((o) => o.userData.color) ?? null;
+viewer.markCount = (side, j) => curvePart(side, j)?.children.find((o) => o.userData.homapKind === 'curve-marks')?.userData.count ?? 0;
+viewer.setCurvesVisible = (j, on) => {
+  for (const v of viewer.viewList) if (v.curveGroups[j]) v.curveGroups[j].visible = on;
+  const box = document.getElementById(`show-curves-${j}`);
+  if (box) box.checked = on;
+  renderAll();
+};
+viewer.texture = texture;
+viewer.checkerColor = (p) => checkerColor(texture, p);
+viewer.textureCoords = (side) => viewer.views[side].textureCoords;
+viewer.setTextureVisible = (on) => {
+  for (const v of viewer.viewList) v.material.uniforms.textureOn.value = on && v.textureCoords ? 1 : 0;
+  const box = document.getElementById('show-texture');
+  if (box) box.checked = on;
+  renderAll();
+};
+const curveControls = curveSets.map((set, j) => checkbox(`show-curves-${j}`, set.name, true, (on) => viewer.setCurvesVisible(j, on)));
+const textureControls = texture ? [checkbox('show-texture', texture.name, true, (on) => viewer.setTextureVisible(on))] : [];
 viewer.fieldCount = fields.length;
 viewer.fieldColor = fieldColor;
 viewer.setFieldVisible = (j, on) => {
@@ -451,7 +519,8 @@ const fieldControls = fields.length === 0 ? [] : [h('div', { id: 'fields' }, h('
 
 panel.append(h('h2', {}, 'View'),
   checkbox('link-cameras', 'link cameras', true, (on) => { viewer.linked = on; if (on) B.copyCameraFrom(A); }),
-  checkbox('show-cycles', 'cycles', true, (on) => viewer.setCyclesVisible(on)),
+  checkbox('show-cycles', 'cycles', meta.cycles_visible !== false, (on) => viewer.setCyclesVisible(on)),
+  ...curveControls, ...textureControls,
   checkbox('show-samples', hasSamples ? `${samplesLabel} (${(A.info.samples?.count ?? B.info.samples.count) / 3})` : `${samplesLabel} (none embedded)`, false,
     (on) => viewer.setSamplesVisible(on), !hasSamples),
   ...fieldControls,
@@ -515,6 +584,8 @@ if (result.confidence) {
   }
   for (const w of cf.warnings ?? []) panel.append(h('div', { class: 'note confidence-warning' }, w));
 }
+for (const [k, section] of (meta.sections ?? []).entries())
+  panel.append(h('h2', {}, section.title), kvTable(`section-${k}`, Object.entries(section.values)));
 if (result.map) panel.append(h('h2', {}, 'Map'), kvTable('map', Object.entries(result.map)));
 if (result.timings) panel.append(h('h2', {}, 'Timings (s)'), kvTable('timings', Object.entries(result.timings)));
 panel.append(h('div', { class: 'note', style: { marginTop: '12px' } }, `from ${meta.result_source}; homap report format ${meta.format}`));
