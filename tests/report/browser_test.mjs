@@ -120,11 +120,17 @@ function plyFaceVectors(file) {
   return lines.slice(header + 1 + vertices, header + 1 + vertices + faces).map((l) => l.trim().split(/\s+/).slice(-3).map(Number));
 }
 
-function fieldCase() {
+/// `homap example` and `homap infer` on it: [A.obj, B.obj, twist.vtpm, result.json].
+function inferredExample() {
   const dir = path.join(out, 'example');
   homap('example', '--out', dir);
-  const [meshA, meshB, vtpm, resultPath] = [path.join(dir, 'A.obj'), path.join(dir, 'B.obj'), path.join(dir, 'twist.vtpm'), path.join(out, 'result.json')];
-  homap('infer', meshA, meshB, '--vtpm', vtpm, '-o', resultPath, '--quiet');
+  const files = [path.join(dir, 'A.obj'), path.join(dir, 'B.obj'), path.join(dir, 'twist.vtpm'), path.join(out, 'result.json')];
+  homap('infer', files[0], files[1], '--vtpm', files[2], '-o', files[3], '--quiet');
+  return files;
+}
+
+function fieldCase() {
+  const [meshA, meshB, vtpm, resultPath] = inferredExample();
   // The direction field on A: the harmonic field of coefficients (1 0 0 0) (its zeros become the cones).
   const first = path.join(out, 'harmonic');
   homap('field', resultPath, meshA, meshB, '--coefficients', '1 0 0 0', '--out', first, '-q');
@@ -148,10 +154,7 @@ function fieldCase() {
 
 /// `homap homeomorphism --report` on the example (handle twist), with its loop files and checker PLYs.
 function homeomorphismCase() {
-  const dir = path.join(out, 'example');
-  homap('example', '--out', dir);
-  const [meshA, meshB, vtpm, resultPath] = [path.join(dir, 'A.obj'), path.join(dir, 'B.obj'), path.join(dir, 'twist.vtpm'), path.join(out, 'result.json')];
-  homap('infer', meshA, meshB, '--vtpm', vtpm, '-o', resultPath, '--quiet');
+  const [meshA, meshB, vtpm, resultPath] = inferredExample();
   const homeo = path.join(out, 'homeomorphism');
   homap('homeomorphism', resultPath, meshA, meshB, '--vtpm', vtpm, '-o', homeo, '--report', path.join(out, 'report_homeomorphism.html'), '-q');
   const loops = (side) => fs.readFileSync(path.join(homeo, `loops_${side}.txt`), 'utf8').split('\n')

@@ -64,6 +64,16 @@ std::vector<T> blob(const std::string& html, const json& desc) {
   return values;
 }
 
+/// A result for two nu x nv grid tori (test::grid_torus) with the identity map and the longitude (i, 0) and
+/// meridian (0, j) as both bases.
+inline json torus_identity_result(int nu, int nv) {
+  std::vector<Index> longitude, meridian;
+  for (int i = 0; i < nu; ++i) longitude.push_back(i * nv);
+  for (int j = 0; j < nv; ++j) meridian.push_back(j);
+  const std::vector<std::vector<Index>> loops{longitude, meridian};
+  return {{"genus", 1}, {"homology_map", {{1, 0}, {0, 1}}}, {"basis_a", loops}, {"basis_b", loops}};
+}
+
 inline std::string html_of(const ReportInputs& in) {
   std::ostringstream out;
   write_report_html(out, in);

@@ -26,13 +26,7 @@ using test::report_meta;
 constexpr int kNu = 20, kNv = 10;
 constexpr double kR = 2.0, kTube = 0.7;
 
-json identity_result() {
-  std::vector<Index> longitude, meridian;
-  for (int i = 0; i < kNu; ++i) longitude.push_back(i * kNv);
-  for (int j = 0; j < kNv; ++j) meridian.push_back(j);
-  const std::vector<std::vector<Index>> loops{longitude, meridian};
-  return {{"genus", 1}, {"homology_map", {{1, 0}, {0, 1}}}, {"basis_a", loops}, {"basis_b", loops}};
-}
+json identity_result() { return test::torus_identity_result(kNu, kNv); }
 
 struct Fixture {
   Surface a = test::grid_torus(kNu, kNv, kR, kTube);

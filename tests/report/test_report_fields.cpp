@@ -23,14 +23,7 @@ using test::report_meta;
 
 constexpr int kNu = 20, kNv = 10;
 
-/// The grid torus' longitude (i, 0) and meridian (0, j).
-json identity_result() {
-  std::vector<Index> longitude, meridian;
-  for (int i = 0; i < kNu; ++i) longitude.push_back(i * kNv);
-  for (int j = 0; j < kNv; ++j) meridian.push_back(j);
-  const std::vector<std::vector<Index>> loops{longitude, meridian};
-  return {{"genus", 1}, {"homology_map", {{1, 0}, {0, 1}}}, {"basis_a", loops}, {"basis_b", loops}};
-}
+json identity_result() { return test::torus_identity_result(kNu, kNv); }
 
 /// Per face: its first edge rotated by `turn` radians about the face normal times a face-dependent length, so
 /// every face has a different tangent vector.
