@@ -83,7 +83,14 @@ int run(const HomeomorphismArgs& args) {
 
   std::vector<std::string> all_inputs = inputs;
   if (!args.vtpm.empty()) all_inputs.push_back(args.vtpm);
-  if (!args.report.empty()) check_output_path(args.report, all_inputs);  // before the output directory is made
+  // The report is checked before the output directory is made (a bad path leaves nothing), unless it goes into it.
+  std::error_code ec_report, ec_output;
+  const bool report_in_output =
+      !args.report.empty() &&
+      fs::weakly_canonical(fs::absolute(args.report), ec_report).parent_path() ==
+          fs::weakly_canonical(fs::absolute(args.output), ec_output) &&
+      !ec_report && !ec_output;
+  if (!args.report.empty() && !report_in_output) check_output_path(args.report, all_inputs);
 
   if (!fs::exists(args.output)) {
     std::error_code ec;
@@ -100,6 +107,7 @@ int run(const HomeomorphismArgs& args) {
                                             out("cut_loops_b.ply"), out("a_refined_checker.ply"),
                                             out("b_refined_checker.ply")};
   for (const auto& f : exports) check_output_path(f, all_inputs);
+  if (report_in_output) check_output_path(args.report, all_inputs);
   for (const auto& f : files) check_output_path(f, all_inputs);
 
   HomeomorphismOptions options;
@@ -158,8 +166,8 @@ int run(const HomeomorphismArgs& args) {
       std::cerr << "note: without the homology constraint B's loops are not in the classes M h (the map's homology "
                    "map is not M)\n";
     std::cerr << fmt::format("wrote {}/{{a_to_b.vtpm, b_to_a.vtpm, a_refined.obj, b_refined.obj, loops_a.txt, "
-                             "loops_b.txt, homeomorphism.json, cut_loops_{{a,b}}.{{obj,ply}}, {{a,b}}_refined_checker.ply}} ({:.2f} s cut, "
-                             "{:.2f} s embed, {:.2f} s locate)\n",
+                             "loops_b.txt, homeomorphism.json, cut_loops_{{a,b}}.{{obj,ply}}, "
+                             "{{a,b}}_refined_checker.ply}} ({:.2f} s cut, {:.2f} s embed, {:.2f} s locate)\n",
                              args.output, h.cut_seconds, h.embed_seconds, h.locate_seconds);
   }
   return 0;

@@ -179,6 +179,10 @@ TEST_F(HomeomorphismCli, BadReportPathExitsTwoAndWritesNothing) {
   }
   EXPECT_TRUE(fs::is_directory(dir_ / "a_directory"));
   EXPECT_GT(fs::file_size(dir_ / "A.obj"), 0u);
+  // A report inside the output directory this run creates is fine.
+  const auto inside = run(homeo("-o " + file("new_out") + " --report " + file("new_out/report.html") + " -q"));
+  EXPECT_EQ(inside.exit_code, 0) << inside.err;
+  EXPECT_TRUE(fs::exists(dir_ / "new_out" / "report.html"));
 }
 
 TEST_F(HomeomorphismCli, BadInputExitsTwoAndWritesNothing) {
