@@ -70,12 +70,13 @@ homap_stage(fields    DEPS homap_harmonic homap_paths homap_io PRIVATE_DEPS fmt:
 homap_stage(report    DEPS homap_result_format homap_paths homap_io nlohmann_json::nlohmann_json) # HTML report, exports
 homap_stage(cut_graph DEPS homap_paths homap_maps PRIVATE_DEPS fmt::fmt)     # compatible cut graphs (Sec. 6.4)
 homap_stage(homeomorphism DEPS homap_cut_graph homap_operators PRIVATE_DEPS fmt::fmt) # bijective map A <-> B
+homap_stage(layout    DEPS homap_cut_graph PRIVATE_DEPS homap_io fmt::fmt)   # layout transfer (Sec. 6.5)
 include(report/viewer/viewer.cmake)                                         # three.js viewer bundled into homap_report
 
 add_library(homap INTERFACE)
 target_link_libraries(homap INTERFACE homap_surface homap_io homap_generate homap_operators homap_homology
                       homap_harmonic homap_matching homap_maps homap_degrade homap_infer homap_result_format homap_report
-                      homap_paths homap_fields homap_cut_graph homap_homeomorphism)
+                      homap_paths homap_fields homap_cut_graph homap_homeomorphism homap_layout)
 add_library(homap::homap ALIAS homap)
 
 # The command-line tool: cli/main.cpp dispatches to one file per subcommand.
