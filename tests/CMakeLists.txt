@@ -34,6 +34,7 @@ homap_test(report    homap_report homap_generate nlohmann_json::nlohmann_json)
 include(report/browser.cmake)                  # headless-Chromium test of the HTML report
 homap_test(cut_graph homap_cut_graph homap_io homap_generate)
 homap_test(homeomorphism homap_homeomorphism homap_infer homap_result_format homap_io homap_generate)
+homap_test(layout    homap_layout homap_infer homap_io homap_generate)
 homap_test(cli       nlohmann_json::nlohmann_json homap_io)
 
 # Adversarial corpus (tests/adversarial): hostile inputs to the CLI, one pytest file per class, one ctest each.

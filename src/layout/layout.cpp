@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <chrono>
+#include <limits>
 
 #include "common/union_find.h"
 #include "homap/error.h"
@@ -103,7 +104,7 @@ LayoutTransfer layout_transfer(const Surface& a, const HomologyBasis& basis_a, c
     if (!layout.edges[k].path.empty()) continue;
     layout_detail::PathRequest request;
     request.edge = int(k);
-    request.max_states = options.max_states;
+    request.max_states = std::numeric_limits<std::size_t>::max();  // plain Dijkstra: at most |V| states
     try {
       layout_detail::place_path(ea, request, layout_detail::edge_name(layout, int(k)) + " on A");
     } catch (const NumericalError& e) {  // no room on A: the layout's edges (in this order) do not fit

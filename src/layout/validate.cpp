@@ -47,6 +47,8 @@ void validate_layout(const Layout& layout, const Surface& a) {
           throw InputError(fmt::format("{}: the path is not a path of edges of A: vertices {} and {} are not adjacent",
                                        name, v, e.path[i + 1]));
         const auto [it, inserted] = edge_owner.emplace(a.edge(h), int(k));
+        if (!inserted && it->second == int(k))
+          throw InputError(fmt::format("{}: the path uses the edge {}–{} twice", name, v, e.path[i + 1]));
         if (!inserted)
           throw InputError(fmt::format("{} and {}: the given paths share the edge {}–{} of A", layout_detail::edge_name(layout, it->second),
                                        name, v, e.path[i + 1]));
