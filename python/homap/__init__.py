@@ -19,12 +19,14 @@ from . import _validate as _v
 from ._result import Result
 from . import _fields
 from ._fields import *  # noqa: F401,F403  (fields and classes, Sec. 6.3: docs/fields.md)
+from . import _layout
+from ._layout import *  # noqa: F401,F403  (layout transfer, Sec. 6.5: docs/layout.md)
 
 __all__ = [
     "Result", "read_mesh", "write_mesh", "generate", "homology_basis", "harmonic_basis", "homology_coordinates",
     "shortest_loop_in_class", "cotan_laplacian", "lumped_mass", "laplacian_eigenbasis", "infer", "degrade", "solve",
     "benchmark_instance", "homeomorphism",
-] + _fields.__all__
+] + _fields.__all__ + _layout.__all__
 
 _FAMILIES = {"ring-chain": "ring-chain", "ring_chain": "ring-chain", "plate": "plate"}
 _MAP_KEYWORDS = ("vtpm", "v2v", "p2p_21", "landmarks", "samples", "fmap", "softmap", "project")

@@ -33,6 +33,7 @@ namespace py = pybind11;
 using namespace homap;
 
 void bind_fields(py::module_& m);  // bindings_fields.cpp
+void bind_layout(py::module_& m);  // bindings_layout.cpp
 
 namespace {
 
@@ -439,4 +440,5 @@ PYBIND11_MODULE(_homap, m) {
       py::arg("genus"), py::arg("sigma"), py::arg("index"));
 
   bind_fields(m);
+  bind_layout(m);
 }
