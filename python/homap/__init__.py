@@ -158,6 +158,23 @@ def transfer_loops(VA, FA, VB, FB, result, loops_on_a, max_starts=8, max_states=
     return [_np.array(loop, dtype=_np.int64) for loop in images]
 
 
+def _preserving_result(VA, FA, VB, FB, result, what):
+    """Both surfaces, the result's bases and M, checked: a Result for meshes of equal genus, orientation
+    preserving (what `what` needs)."""
+    a, b = _surface(VA, FA, "A"), _surface(VB, FB, "B")
+    for key in ("basis_a", "basis_b", "homology_map"):
+        if not hasattr(result, key):
+            raise ValueError(f"result: expected a homap Result (from infer or Result.from_json), missing {key!r}")
+    if a.genus != b.genus:
+        raise ValueError(f"genus mismatch: A has genus {a.genus}, B has genus {b.genus}")
+    if getattr(result, "orientation", "preserving") == "reversing":
+        raise ValueError(f"result: orientation-reversing; {what} needs an orientation-preserving map")
+    basis_a = _loops(a, result.basis_a, "result.basis_a")
+    basis_b = _loops(b, result.basis_b, "result.basis_b")
+    M = _v.integer_matrix(result.homology_map, "result.homology_map", (len(basis_b), len(basis_a)))
+    return a, b, basis_a, basis_b, M
+
+
 def homeomorphism(VA, FA, VB, FB, result, root_a=None, root_b=None, homology_constraint=True):
     """A bijective map A <-> B with the homology map of ``result`` (as ``homap homeomorphism``,
     docs/homeomorphism.md): compatible cut graphs, both disks embedded on the same 4g-gon, overlaid.
@@ -174,17 +191,7 @@ def homeomorphism(VA, FA, VB, FB, result, root_a=None, root_b=None, homology_con
     (``disk_vertex``, ``disk_faces``, ``disk_uv``) and ``min_area_ratio``; ``classes_match`` (B's classes are
     M A's); ``seconds`` (cut graphs, embeddings, overlay).
     """
-    a, b = _surface(VA, FA, "A"), _surface(VB, FB, "B")
-    for key in ("basis_a", "basis_b", "homology_map"):
-        if not hasattr(result, key):
-            raise ValueError(f"result: expected a homap Result (from infer or Result.from_json), missing {key!r}")
-    if a.genus != b.genus:
-        raise ValueError(f"genus mismatch: A has genus {a.genus}, B has genus {b.genus}")
-    if getattr(result, "orientation", "preserving") == "reversing":
-        raise ValueError("result: orientation-reversing; the homeomorphism needs an orientation-preserving map")
-    basis_a = _loops(a, result.basis_a, "result.basis_a")
-    basis_b = _loops(b, result.basis_b, "result.basis_b")
-    M = _v.integer_matrix(result.homology_map, "result.homology_map", (len(basis_b), len(basis_a)))
+    a, b, basis_a, basis_b, M = _preserving_result(VA, FA, VB, FB, result, "the homeomorphism")
     ra = -1 if root_a is None else _v.integer(root_a, "root_a", 0)
     rb = -1 if root_b is None else _v.integer(root_b, "root_b", 0)
     if ra >= a.num_vertices:

@@ -27,18 +27,8 @@ def layout(VA, FA, VB, FB, result, nodes, edges, paths=None, nodes_b=None, vtpm=
     ``tree_edges``, ``cycle_edges``, ``cycles`` (signed edge codes), ``classes_match``, ``seconds``.
     Raises ValueError for bad input (crossing given paths, a node repeated, genus mismatch, ...).
     """
-    from . import _surface, _loops  # shared helpers of the package
-    a, b = _surface(VA, FA, "A"), _surface(VB, FB, "B")
-    for key in ("basis_a", "basis_b", "homology_map"):
-        if not hasattr(result, key):
-            raise ValueError(f"result: expected a homap Result (from infer or Result.from_json), missing {key!r}")
-    if a.genus != b.genus:
-        raise ValueError(f"genus mismatch: A has genus {a.genus}, B has genus {b.genus}")
-    if getattr(result, "orientation", "preserving") == "reversing":
-        raise ValueError("result: orientation-reversing; layout transfer needs an orientation-preserving map")
-    basis_a = _loops(a, result.basis_a, "result.basis_a")
-    basis_b = _loops(b, result.basis_b, "result.basis_b")
-    M = _v.integer_matrix(result.homology_map, "result.homology_map", (len(basis_b), len(basis_a)))
+    from . import _preserving_result  # the package's shared result check (imported late: no cycle)
+    a, b, basis_a, basis_b, M = _preserving_result(VA, FA, VB, FB, result, "layout transfer")
     nodes = _v.index_array(nodes, "nodes", (None,), 0, a.num_vertices, "vertex index")
     edges = _v.index_array(edges, "edges", (None, 2), 0, len(nodes), "node index")
     if paths is None:

@@ -75,3 +75,16 @@ def assert_same_result(result, cli):
             assert d[key]["nodes"] == cli[key]["nodes"]
             continue
         assert d[key] == cli[key], key
+
+
+@pytest.fixture(scope="session")
+def deformed_pair():
+    """A generated genus-2 surface, a smoothly deformed copy (same connectivity) and the result of inferring the
+    identity map between them: (V, F, W, result)."""
+    V, F = homap.generate(2, 3000)
+    W = V.copy()
+    d = np.linalg.norm(V.max(0) - V.min(0))
+    W[:, 2] += 0.15 * d * np.sin(3 * V[:, 0] / d) * np.cos(2 * V[:, 1] / d)
+    W[:, 0] *= 1 + 0.3 * V[:, 1] / d
+    result = homap.infer(V, F, W, F, v2v=np.arange(len(V)))
+    return V, F, W, result

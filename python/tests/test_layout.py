@@ -8,14 +8,8 @@ import homap
 
 
 @pytest.fixture(scope="module")
-def pair():
-    V, F = homap.generate(2, 3000)
-    W = V.copy()
-    d = np.linalg.norm(V.max(0) - V.min(0))
-    W[:, 2] += 0.15 * d * np.sin(3 * V[:, 0] / d) * np.cos(2 * V[:, 1] / d)
-    W[:, 0] *= 1 + 0.3 * V[:, 1] / d
-    result = homap.infer(V, F, W, F, v2v=np.arange(len(V)))
-    return V, F, W, result
+def pair(deformed_pair):
+    return deformed_pair
 
 
 def loop_layout(V, loop):

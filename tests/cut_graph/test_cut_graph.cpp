@@ -13,6 +13,7 @@
 #include "homap/error.h"
 #include "homap/generate.h"
 #include "homap/io.h"
+#include "refined_loops.h"
 #include "test_meshes.h"
 
 namespace homap {
@@ -54,43 +55,9 @@ void check_side(const LoopSystem& side, const HomologyBasis& basis, int g) {
   }
 }
 
-/// Shortest edge path between two vertices (BFS by edge length, tiny hops only).
-Path hop(const Surface& s, Index from, Index to) {
-  if (from == to) return {};
-  if (const Index h = s.find_halfedge(from, to); h >= 0) return {h};
-  // Two original vertices joined through a refined face: via a common neighbour.
-  const Index h0 = s.vertex_halfedge(from);
-  Index h = h0;
-  do {
-    if (const Index g = s.find_halfedge(s.head(h), to); g >= 0) return {h, g};
-    h = s.next_around(h);
-  } while (h != h0);
-  ADD_FAILURE() << "snapped loop vertices " << from << ", " << to << " are not close";
-  return {};
-}
-
-/// The class of each loop read on the ORIGINAL surface, independently of the carried cochains: the refined
-/// loop's vertices snapped to the nearest corner of their original face, consecutive ones joined by short paths.
+/// The class of each loop read on the ORIGINAL surface, independently of the carried cochains.
 MatrixXi classes_on_original(const LoopSystem& side, const Surface& original, const HomologyBasis& basis) {
-  const int n = int(side.loops.size());
-  MatrixXi out(n, n);
-  for (int k = 0; k < n; ++k) {
-    std::vector<Index> snapped;
-    for (Index v : side.loops[k]) {
-      const SurfacePoint p = side.mesh.original_point_of_vertex(v);
-      const double w[3] = {1 - p.u - p.v, p.u, p.v};
-      const Index c = original.F()(p.face, int(std::max_element(w, w + 3) - w));
-      if (snapped.empty() || snapped.back() != c) snapped.push_back(c);
-    }
-    while (snapped.size() > 1 && snapped.back() == snapped.front()) snapped.pop_back();
-    Loop loop;
-    for (std::size_t i = 0; i < snapped.size(); ++i) {
-      const Path piece = hop(original, snapped[i], snapped[(i + 1) % snapped.size()]);
-      loop.insert(loop.end(), piece.begin(), piece.end());
-    }
-    out.col(k) = homology_coordinates(original, basis, loop);
-  }
-  return out;
+  return test::classes_on_original(side.mesh, side.loops, original, basis);
 }
 
 void check_pair(const CompatibleCutGraphs& c, const Surface& a, const HomologyBasis& ba, const Surface& b,

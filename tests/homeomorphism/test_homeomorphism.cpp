@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 #include "homap/error.h"
 #include "homap/generate.h"
@@ -15,6 +14,7 @@
 #include "homap/io.h"
 #include "homap/maps.h"
 #include "homap/paths.h"
+#include "refined_loops.h"
 #include "test_meshes.h"
 
 namespace homap {
@@ -59,33 +59,6 @@ double median_round_trip_error(const Surface& a, const Surface& b, const Homeomo
   return error[error.size() / 2];
 }
 
-/// Shortest edge path between two vertices (Dijkstra).
-Path shortest_path(const Surface& s, Index from, Index to) {
-  std::vector<double> dist(s.num_vertices(), std::numeric_limits<double>::infinity());
-  std::vector<Index> via(s.num_vertices(), -1);
-  using Item = std::pair<double, Index>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[from] = 0;
-  queue.emplace(0.0, from);
-  while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (v == to) break;
-    if (d > dist[v]) continue;
-    const Index h0 = s.vertex_halfedge(v);
-    Index h = h0;
-    do {
-      const double dw = d + s.edge_length(s.edge(h));
-      if (dw < dist[s.head(h)]) dist[s.head(h)] = dw, via[s.head(h)] = h, queue.emplace(dw, s.head(h));
-      h = s.next_around(h);
-    } while (h != h0);
-  }
-  Path path;
-  for (Index v = to; v != from; v = s.tail(via[v])) path.push_back(via[v]);
-  std::reverse(path.begin(), path.end());
-  return path;
-}
-
 /// The homology map of a continuous vertex map read off directly: each basis loop of A is carried vertex by
 /// vertex (to the nearest corner of each image point), consecutive images joined by shortest paths on B, and the
 /// image loop's class read in B's basis. Column j = class of the image of basis loop j.
@@ -102,7 +75,7 @@ MatrixXi carried_classes(const Surface& a, const HomologyBasis& ba, const Surfac
     }
     Loop loop;
     for (std::size_t i = 0; i < corners.size(); ++i) {
-      const Path piece = shortest_path(b, corners[i], corners[(i + 1) % corners.size()]);
+      const Path piece = test::shortest_edge_path(b, corners[i], corners[(i + 1) % corners.size()]);
       loop.insert(loop.end(), piece.begin(), piece.end());
     }
     out.col(j) = homology_coordinates(b, bb, loop);

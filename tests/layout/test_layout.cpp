@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <queue>
 #include <set>
 
 #include "homap/error.h"
@@ -16,37 +15,12 @@
 #include "homap/layout.h"
 #include "homap/maps.h"
 #include "homap/paths.h"
+#include "refined_loops.h"
 #include "test_files.h"
 #include "test_meshes.h"
 
 namespace homap {
 namespace {
-
-/// Shortest edge path between two vertices (Dijkstra), as halfedges.
-Path shortest_path(const Surface& s, Index from, Index to) {
-  std::vector<double> dist(s.num_vertices(), std::numeric_limits<double>::infinity());
-  std::vector<Index> via(s.num_vertices(), -1);
-  using Item = std::pair<double, Index>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[from] = 0;
-  queue.emplace(0.0, from);
-  while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (v == to) break;
-    if (d > dist[v]) continue;
-    for (Index h0 = s.vertex_halfedge(v), h = h0;;) {
-      const double dw = d + s.edge_length(s.edge(h));
-      if (dw < dist[s.head(h)]) dist[s.head(h)] = dw, via[s.head(h)] = h, queue.emplace(dw, s.head(h));
-      h = s.next_around(h);
-      if (h == h0) break;
-    }
-  }
-  Path path;
-  for (Index v = to; v != from; v = s.tail(via[v])) path.push_back(via[v]);
-  std::reverse(path.begin(), path.end());
-  return path;
-}
 
 /// The closed vertex sequence of a cycle of layout edges (signed codes) on one side's refined mesh.
 std::vector<Index> cycle_vertices(const LayoutSide& side, const std::vector<int>& codes) {
@@ -59,28 +33,12 @@ std::vector<Index> cycle_vertices(const LayoutSide& side, const std::vector<int>
   return out;
 }
 
-/// Classes of the cycles read on the original mesh: refined vertices snapped to the nearest corner of their
-/// original face, consecutive ones joined by shortest paths, homology_coordinates in the original basis.
+/// Classes of the cycles read on the original mesh (test::classes_on_original).
 MatrixXi classes_on_original(const LayoutSide& side, const std::vector<std::vector<int>>& cycles,
                              const Surface& original, const HomologyBasis& basis) {
-  MatrixXi out(basis.intersection_form.rows(), Index(cycles.size()));
-  for (std::size_t j = 0; j < cycles.size(); ++j) {
-    std::vector<Index> snapped;
-    for (Index v : cycle_vertices(side, cycles[j])) {
-      const SurfacePoint p = side.mesh.original_point_of_vertex(v);
-      const double w[3] = {1 - p.u - p.v, p.u, p.v};
-      const Index c = original.F()(p.face, int(std::max_element(w, w + 3) - w));
-      if (snapped.empty() || snapped.back() != c) snapped.push_back(c);
-    }
-    while (snapped.size() > 1 && snapped.back() == snapped.front()) snapped.pop_back();
-    Loop loop;
-    for (std::size_t i = 0; i < snapped.size(); ++i) {
-      const Path piece = shortest_path(original, snapped[i], snapped[(i + 1) % snapped.size()]);
-      loop.insert(loop.end(), piece.begin(), piece.end());
-    }
-    out.col(Index(j)) = homology_coordinates(original, basis, loop);
-  }
-  return out;
+  std::vector<std::vector<Index>> loops;
+  for (const auto& c : cycles) loops.push_back(cycle_vertices(side, c));
+  return test::classes_on_original(side.mesh, loops, original, basis);
 }
 
 /// Independent checks of one side: each path runs along edges between its nodes, is simple, avoids the other
