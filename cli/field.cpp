@@ -17,6 +17,7 @@
 #include "homap/paths.h"
 #include "homap/report.h"
 #include "number_list.h"
+#include "output_dir.h"
 #include "result_bases.h"
 
 namespace homap::cli {
@@ -69,22 +70,8 @@ int run(const FieldArgs& args) {
   const Surface b = read_surface(args.mesh_b);
   const ResultBases stored = read_result_bases(args.result, a, b);
   // The output directory is created once the inputs are known to be usable, and checked before the work.
-  std::error_code error;
-  const bool out_existed = std::filesystem::exists(args.out, error);
-  std::filesystem::create_directories(args.out, error);
-  if (error || !std::filesystem::is_directory(args.out))
-    throw InputError(fmt::format("cannot write {}: {}", args.out, error ? error.message() : "not a directory"));
-  // A failed run leaves no trace: the batch below rolls its files back, and a directory this run created goes
-  // with them (remove() only removes it while empty). Declared before the batch, so it runs after the rollback.
-  struct RemoveCreatedDirectory {
-    std::string dir;
-    bool armed;
-    ~RemoveCreatedDirectory() {
-      std::error_code ignored;
-      if (armed) std::filesystem::remove(dir, ignored);
-    }
-  } created_out{args.out, !out_existed};
-  const auto file = [&](const std::string& name) { return (std::filesystem::path(args.out) / name).string(); };
+  OutputDirectory out_dir(args.out);
+  const auto file = [&](const std::string& name) { return out_dir.file(name); };
   for (const char* name : {"field.json", "harmonic_a.ply", "harmonic_b.ply", "direction_a.ply", "direction_b.ply"})
     check_output_path(file(name), inputs);
   if (!args.report.empty()) check_output_path(args.report, inputs);
@@ -203,7 +190,7 @@ int run(const FieldArgs& args) {
     write_report_html(args.report, report);
   }
   batch.commit();
-  created_out.armed = false;
+  out_dir.keep();
   if (Log::level > 0) std::cerr << fmt::format("wrote {}\n", args.out);
   return 0;
 }

@@ -14,6 +14,7 @@
 #include "homap/io.h"
 #include "homap/layout.h"
 #include "homap/maps.h"
+#include "output_dir.h"
 #include "result_bases.h"
 
 namespace homap::cli {
@@ -87,21 +88,8 @@ int run(const LayoutArgs& args) {
     }
   }
 
-  std::error_code error;
-  const bool out_existed = fs::exists(args.output, error);
-  fs::create_directories(args.output, error);
-  if (error || !fs::is_directory(args.output))
-    throw InputError(fmt::format("cannot write {}: {}", args.output, error ? error.message() : "not a directory"));
-  // A failed run leaves no trace: the batch rolls its files back, then a directory this run created goes too.
-  struct RemoveCreatedDirectory {
-    std::string dir;
-    bool armed;
-    ~RemoveCreatedDirectory() {
-      std::error_code ignored;
-      if (armed) fs::remove(dir, ignored);
-    }
-  } created_out{args.output, !out_existed};
-  const auto out = [&](const char* name) { return (fs::path(args.output) / name).string(); };
+  OutputDirectory out_dir(args.output);
+  const auto out = [&](const char* name) { return out_dir.file(name); };
   const std::vector<std::string> inputs = {args.result, args.mesh_a, args.mesh_b, args.layout, args.vtpm, args.nodes_b};
   for (const char* name : {"a_refined.obj", "b_refined.obj", "paths_a.txt", "paths_b.txt", "layout_a.obj",
                            "layout_b.obj", "layout.json"})
@@ -135,7 +123,7 @@ int run(const LayoutArgs& args) {
                             {"seconds", t.seconds}};
   write_atomically(out("layout.json"), [&](std::ostream& o) { o << summary.dump(2) << "\n"; });
   batch.commit();
-  created_out.armed = false;
+  out_dir.keep();
   if (Log::level > 0) {
     std::cerr << fmt::format("layout: {} nodes, {} edges ({} cycles); vertices added A {}, B {}; {:.2f} s\n",
                              layout.nodes.size(), layout.edges.size(), t.cycles.size(), t.a.vertices_added(),
