@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "output_dir.h"
 #include "homap/error.h"
 #include "homap/homeomorphism.h"
 #include "homap/io.h"
@@ -92,11 +93,8 @@ int run(const HomeomorphismArgs& args) {
       !ec_report && !ec_output;
   if (!args.report.empty() && !report_in_output) check_output_path(args.report, all_inputs);
 
-  if (!fs::exists(args.output)) {
-    std::error_code ec;
-    fs::create_directories(args.output, ec);
-    if (ec) throw InputError(fmt::format("{}: cannot create the output directory: {}", args.output, ec.message()));
-  }
+  // A failed run (a bad --vtpm, a construction that fails) removes the directory it created.
+  OutputDirectory out_dir(args.output);
   const auto out = [&](const char* name) { return (fs::path(args.output) / name).string(); };
   const std::vector<std::string> files = {out("a_to_b.vtpm"), out("b_to_a.vtpm"), out("a_refined.obj"),
                                           out("b_refined.obj"),  out("loops_a.txt"), out("loops_b.txt"),
@@ -157,6 +155,7 @@ int run(const HomeomorphismArgs& args) {
   write_mesh_with_colors_ply(exports[5], h.cut.b.mesh.surface, homeomorphism_checker_colors(a, h, false));
   if (!args.report.empty()) write_report_html(args.report, homeomorphism_report(result, a, b, h, summary));
   batch.commit();
+  out_dir.keep();
   if (Log::level > 0) {
     std::cerr << fmt::format("cut graphs: root {} on A, {} on B; boundary word {}; vertices added A {}, B {}\n",
                              h.cut.a.root, h.cut.b.root, h.cut.a.boundary_word, h.cut.a.vertices_added(),

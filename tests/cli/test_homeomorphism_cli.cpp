@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <nlohmann/json.hpp>
 
@@ -200,13 +201,16 @@ TEST_F(HomeomorphismCli, BadInputExitsTwoAndWritesNothing) {
       {homeo("--root-a 99999999 -o " + file("bad")), "--root-a"},
       {homeo("--root-b 99999999 -o " + file("bad")), "--root-b"},
       {homeo("-o " + file("A.obj")), "directory"},
+      // Read after the output directory exists: the failed run must remove the directory it created.
+      {homeo("--vtpm " + file("garbage.vtpm") + " -o " + file("bad")), "garbage.vtpm:1"},
   };
+  { std::ofstream(file("garbage.vtpm")) << "garbage\n"; }
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args);
     const auto r = run(c.args);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(dir_ / "bad" / "a_to_b.vtpm"));
+    EXPECT_FALSE(fs::exists(dir_ / "bad")) << "a failed run left its output directory";
   }
 }
 
