@@ -18,11 +18,12 @@ std::string read_file_contents(const std::string& path) {
   const std::uintmax_t size = check_input_file(path);
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (!file) throw InputError("cannot open " + path + ": " + std::strerror(errno));
-  std::string data;
-  data.reserve(size_t(size));
+  // Straight into the string's buffer (the size from stat; a file that grew meanwhile is read to its end).
+  std::string data(size_t(size), '\0');
+  size_t have = std::fread(data.data(), 1, data.size(), file);
+  data.resize(have);
   char buffer[1 << 16];
-  size_t got;
-  while ((got = std::fread(buffer, 1, sizeof buffer, file)) > 0) data.append(buffer, got);
+  for (size_t got; (got = std::fread(buffer, 1, sizeof buffer, file)) > 0;) data.append(buffer, got);
   const bool failed = std::ferror(file);
   std::fclose(file);
   if (failed) throw InputError("cannot read " + path + ": read error");
@@ -64,7 +65,20 @@ struct Builder {
 // ---------------------------------------------------------------------------------------------- OBJ
 MeshArrays read_obj(const std::string& path, std::string_view text) {
   Builder b;
-  b.xyz.reserve(text.size() / 12);
+  {
+    // One memchr-speed pass sizes the arrays, so that 1M-vertex files do not grow them by repeated copies.
+    size_t vertex_lines = 0, face_lines = 0;
+    for (size_t at = 0; at < text.size();) {
+      const char c = text[at];
+      vertex_lines += c == 'v' && at + 1 < text.size() && (text[at + 1] == ' ' || text[at + 1] == '\t');
+      face_lines += c == 'f';
+      const void* end = std::memchr(text.data() + at, '\n', text.size() - at);
+      at = end ? size_t(static_cast<const char*>(end) - text.data()) + 1 : text.size();
+    }
+    b.xyz.reserve(3 * vertex_lines);
+    b.tris.reserve(3 * face_lines);  // triangles; polygons grow it further
+    b.tri_line.reserve(face_lines);
+  }
   LineCursor lines(text);
   std::string_view line, token;
   std::vector<Index> poly;

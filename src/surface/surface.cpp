@@ -16,14 +16,22 @@ namespace {
 
 std::string prefix(const std::string& source) { return source.empty() ? std::string() : source + ": "; }
 
-// Outgoing halfedges grouped by tail vertex (CSR), so that twins are found by scanning a vertex's fan.
+// Outgoing halfedges grouped by tail vertex (CSR), so that twins are found by scanning a vertex's fan; their
+// heads are stored alongside so that the scan reads one contiguous run instead of the faces.
 struct OutgoingIndex {
-  std::vector<Index> offset, halfedges;
-  OutgoingIndex(const MatrixX3i& F, Index n) : offset(n + 1, 0), halfedges(3 * F.rows()) {
-    for (Index h = 0; h < 3 * Index(F.rows()); ++h) ++offset[F(h / 3, h % 3) + 1];
+  std::vector<Index> offset, halfedges, heads;
+  OutgoingIndex(const MatrixX3i& F, Index n) : offset(n + 1, 0), halfedges(3 * F.rows()), heads(3 * F.rows()) {
+    const Index m = Index(F.rows());
+    for (int k = 0; k < 3; ++k)
+      for (Index f = 0; f < m; ++f) ++offset[F(f, k) + 1];
     std::partial_sum(offset.begin(), offset.end(), offset.begin());
     std::vector<Index> fill(offset.begin(), offset.end() - 1);
-    for (Index h = 0; h < 3 * Index(F.rows()); ++h) halfedges[fill[F(h / 3, h % 3)]++] = h;
+    for (Index f = 0; f < m; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const Index i = fill[F(f, k)]++;
+        halfedges[i] = 3 * f + k;
+        heads[i] = F(f, (k + 1) % 3);
+      }
   }
 };
 
@@ -67,20 +75,16 @@ Surface::Surface(MatrixX3d V, MatrixX3i F, std::string source)
   for (Index h = 0; h < nh; ++h) {
     const Index u = tail(h), v = head(h);
     Index twins = 0, sames = 0;
-    for (Index i = out.offset[v]; i < out.offset[v + 1]; ++i) {
-      const Index g = out.halfedges[i];
-      if (head(g) == u) {
+    for (Index i = out.offset[v]; i < out.offset[v + 1]; ++i)
+      if (out.heads[i] == u) {
         ++twins;
-        opposite_[h] = g;
+        opposite_[h] = out.halfedges[i];
       }
-    }
-    for (Index i = out.offset[u]; i < out.offset[u + 1]; ++i) {
-      const Index g = out.halfedges[i];
-      if (g != h && head(g) == v) {
+    for (Index i = out.offset[u]; i < out.offset[u + 1]; ++i)
+      if (out.heads[i] == v && out.halfedges[i] != h) {
         ++sames;
-        same_direction[h] = g;
+        same_direction[h] = out.halfedges[i];
       }
-    }
     if (twins + sames + 1 > 2)
       throw InputError(where + "edge (" + std::to_string(std::min(u, v)) + ", " + std::to_string(std::max(u, v)) +
                        ") is non-manifold: it is shared by " + std::to_string(twins + sames + 1) +

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,57 @@ TEST(ReadMesh, ObjFacesMayPrecedeVertices) {
   write_bytes(path, "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n");
   const MeshArrays m = read_mesh_arrays(path);
   EXPECT_EQ(m.F, tetra_faces);
+}
+
+TEST(ReadMesh, ObjCrlfTabsAndIndentation) {
+  // Windows line ends, tabs between tokens, statements indented (the arrays are sized by a pre-pass that only
+  // looks at line starts: it must not miscount these), and an error line number counted across CRLF lines.
+  TempDir dir;
+  const std::string path = dir.file("crlf.obj");
+  write_bytes(path, "# tetra\r\nv\t0 0 0\r\n  v 1\t0 0\r\nv 0 1 0\r\n\tv 0 0 1\r\n\r\nf 1/1/1\t3/1/1 2/1/1\r\n"
+                    "  f 1//1 2//1 4//1\r\n\tf -4 -1 -2\r\nf 2 3 4");
+  const MeshArrays m = read_mesh_arrays(path);
+  EXPECT_EQ(m.V, tetra_vertices);
+  EXPECT_EQ(m.F, tetra_faces);
+  EXPECT_EQ(m.face_line, (std::vector<int>{7, 8, 9, 10}));
+  write_bytes(path, "v 0 0 0\r\nv 1 0 0\r\nv 0 x 0\r\n");
+  try {
+    read_mesh_arrays(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("crlf.obj:3: vertex 2: coordinate 'x' is not a number"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ReadMesh, LargeObjRoundTripsThroughTheWholeFileRead) {
+  // Far beyond one read buffer; quads and triangles mixed, so the triangle count exceeds the face lines.
+  TempDir dir;
+  const std::string path = dir.file("grid.obj");
+  const int n = 300;  // n x n vertex grid on a torus: 90,000 vertices, 90,000 quads
+  std::string text;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / n;
+      text += "v " + std::to_string((3 + std::cos(v)) * std::cos(u)) + " " +
+              std::to_string((3 + std::cos(v)) * std::sin(u)) + " " + std::to_string(std::sin(v)) + "\n";
+    }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * n + j + 1, b = ((i + 1) % n) * n + j + 1, c = ((i + 1) % n) * n + (j + 1) % n + 1,
+                d = i * n + (j + 1) % n + 1;
+      text += (i + j) % 2 ? "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " +
+                                std::to_string(d) + "\n"
+                          : "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + "\nf " +
+                                std::to_string(a) + " " + std::to_string(c) + " " + std::to_string(d) + "\n";
+    }
+  write_bytes(path, text);
+  ASSERT_GT(fs::file_size(path), size_t(1) << 20);
+  const Surface s = read_surface(path);
+  EXPECT_EQ(s.num_vertices(), n * n);
+  EXPECT_EQ(s.num_faces(), 2 * n * n);
+  EXPECT_EQ(s.genus(), 1);
+  EXPECT_NEAR(s.V()(n + 1, 2), std::sin(2 * M_PI / n), 1e-6);
 }
 
 TEST(ReadMesh, PolygonsAreFanTriangulatedWithoutRenumbering) {
