@@ -15,6 +15,7 @@ namespace homap::matching_detail {
 bool Solver::checkpoint() {
   if (budget_.stopped()) return true;
   budget_.poll(limits());
+  if (on_checkpoint_) on_checkpoint_();
   if (role_ == Role::Main && budget_.pause_due()) improve_incumbent();
   report_progress(false);
   return budget_.stopped();

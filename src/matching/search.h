@@ -114,6 +114,7 @@ class Solver final : public Checkpoint {
   Target target_ = Target::C;
   bool found_ = false;  // a dive completed a matrix
   double level_ = kInf, lower_ = 0;
+  std::function<void()> on_checkpoint_;  // the calling thread's worker: may start the other threads
 };
 
 }  // namespace homap::matching_detail

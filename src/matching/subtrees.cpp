@@ -114,9 +114,11 @@ void Solver::search_subtrees(size_t count, const std::function<void(Solver&, siz
     }
     committing = false;
   };
-  auto loop = [&](Solver& worker) {
+  std::function<void()> more_threads;  // starts the helper threads once the subtrees prove long enough
+  auto loop = [&](Solver& worker, bool calling_thread) {
     // Past the time limit the remaining subtrees are skipped (a last level can have 10⁵ of them).
     for (size_t k; !budget_.others_stopped() && (k = next.fetch_add(1)) < count;) {
+      if (calling_thread) more_threads();
       std::unique_lock<std::mutex> lock(mutex);
       const size_t base = k > kSubtreeWindow ? k - kSubtreeWindow : 0;
       committed_more.wait(lock, [&] { return committed >= base || failure || budget_.others_stopped(); });
@@ -144,18 +146,15 @@ void Solver::search_subtrees(size_t count, const std::function<void(Solver&, siz
   };
   const int threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads_), count));
   std::vector<std::unique_ptr<Solver>> workers;
-  for (int t = 0; t < threads; ++t) workers.push_back(worker_copy());
+  workers.push_back(worker_copy());
   progress_->committed_nodes.store(budget_.nodes(), std::memory_order_relaxed);
-  // Until the subtrees are done (it reads only atomics and lower_).
-  const Heartbeat heartbeat(static_cast<bool>(opt_.progress), [this] {
-    report_progress(false, progress_->committed_nodes.load(std::memory_order_relaxed));
-  });
+  std::optional<Heartbeat> heartbeat;  // until the subtrees are done (it reads only atomics and lower_)
   std::vector<std::thread> pool;
   std::exception_ptr crash;  // not from a subtree (allocation failure while committing)
   std::mutex crash_mutex;
-  auto guarded = [&](Solver& worker) {
+  auto guarded = [&](Solver& worker, bool calling_thread) {
     try {
-      loop(worker);
+      loop(worker, calling_thread);
     } catch (...) {  // the commits may have stopped with it: wake every waiting worker
       {
         std::lock_guard<std::mutex> lock(crash_mutex);
@@ -168,12 +167,26 @@ void Solver::search_subtrees(size_t count, const std::function<void(Solver&, siz
       committed_more.notify_all();
     }
   };
-  for (int t = 1; t < threads; ++t) try {
-      pool.emplace_back(guarded, std::ref(*workers[t]));
-    } catch (const std::system_error&) {  // the system gives no more threads: the started ones do the work
-      break;
-    }
-  guarded(*workers[0]);
+  // The calling thread starts alone; the helpers and the heartbeat start only once the subtrees have run
+  // kSerialSubtreeSeconds, so that small instances (most of them) do not pay for starting and joining threads.
+  // Which thread searches a subtree changes nothing in the result (see above).
+  const double serial_until = budget_.elapsed() + kSerialSubtreeSeconds;
+  bool started = false;
+  more_threads = [&] {
+    if (started || budget_.elapsed() < serial_until) return;
+    started = true;
+    for (int t = 1; t < threads; ++t) workers.push_back(worker_copy());
+    heartbeat.emplace(static_cast<bool>(opt_.progress), [this] {
+      report_progress(false, progress_->committed_nodes.load(std::memory_order_relaxed));
+    });
+    for (int t = 1; t < threads; ++t) try {
+        pool.emplace_back(guarded, std::ref(*workers[size_t(t)]), false);
+      } catch (const std::system_error&) {  // the system gives no more threads: the started ones do the work
+        break;
+      }
+  };
+  workers[0]->on_checkpoint_ = [&more_threads] { more_threads(); };  // also during a long first subtree
+  guarded(*workers[0], true);
   for (auto& thread : pool) thread.join();
   // Finished after a time-out, waiting for earlier ones (after an effort stop they are dropped: which
   // of them finished depends on timing).
@@ -200,6 +213,7 @@ std::unique_ptr<Solver> Solver::worker_copy() const {
   }
   w->role_ = Role::Worker;
   w->opt_.progress = nullptr;
+  w->on_checkpoint_ = nullptr;
   w->budget_ = w->budget_.for_worker();
   w->restart_from(inc_->snapshot());
   return w;

@@ -39,6 +39,7 @@ inline constexpr long long kPauseNodes = 500;   // effort before the first heuri
 inline constexpr long long kTicksPerNode = 10;  // effort = nodes + clock checks / this
 
 // Root subtrees (subtrees.cpp): the deterministic commit protocol.
+inline constexpr double kSerialSubtreeSeconds = 0.002;  // the root's subtrees run on the calling thread alone this long
 inline constexpr size_t kSubtreeWindow = 16;       // subtree k starts from the incumbents committed before k − this
 inline constexpr long long kHeuristicsLag = 2000;  // committed effort before a pause's incumbents enter,
 inline constexpr long long kHeuristicsLagFactor = 3;  // ... and at least this times the pause's own effort
