@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "homap/error.h"
@@ -11,6 +12,7 @@ namespace homap {
 namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
+constexpr Index kFieldsPerSolve = 4;  // right-hand sides per CHOLMOD solve (BLAS-3 blocks, bounded scratch)
 
 void check_forms(const Surface& s, const Eigen::MatrixXd& forms, const char* what) {
   if (forms.rows() != s.num_edges())
@@ -19,7 +21,8 @@ void check_forms(const Surface& s, const Eigen::MatrixXd& forms, const char* wha
 }
 
 // d0ᵀ diag(w) y for every column of y (|E| x k) -> |V| x k, without an |E| x k temporary.
-Eigen::MatrixXd weighted_codifferential(const Surface& s, const Eigen::VectorXd& w, const Eigen::MatrixXd& y) {
+Eigen::MatrixXd weighted_codifferential(const Surface& s, const Eigen::VectorXd& w,
+                                        const Eigen::Ref<const Eigen::MatrixXd>& y) {
   Eigen::MatrixXd div = Eigen::MatrixXd::Zero(s.num_vertices(), y.cols());
   for (Index j = 0; j < y.cols(); ++j)
     for (Index e = 0; e < s.num_edges(); ++e) {
@@ -54,16 +57,25 @@ HarmonicBasis harmonic_basis(const Surface& s, const HomologyBasis& basis) {
 
   // Harmonic representative α = ξ − d0 φ with L φ = d0ᵀ ⋆ ξ. L is singular (constants); the right-hand side
   // sums to zero, so pinning φ(0) = 0 (row and column 0 replaced by the identity) solves the full system exactly.
+  // The factorization first, then the fields a few at a time: the right-hand sides and potentials are |V| x
+  // kFieldsPerSolve scratch, not |V| x 2g held through the factorization (0.28 GB at 1M vertices, genus 8).
   const Eigen::VectorXd w = cotan_edge_weights(s);
-  Eigen::MatrixXd rhs = weighted_codifferential(s, w, alpha);
-  rhs.row(0).setZero();
-  SparseMatrix L = cotan_laplacian(s);
-  L.prune([](Index row, Index col, double) { return (row != 0 && col != 0) || (row == 0 && col == 0); });
-  L.coeffRef(0, 0) = 1.0;
-  const Eigen::MatrixXd phi = PositiveDefiniteSolver(L).solve(rhs);
-  rhs.resize(0, 0);
-  for (Index j = 0; j < k; ++j)
-    for (Index e = 0; e < s.num_edges(); ++e) alpha(e, j) -= phi(s.E()(e, 1), j) - phi(s.E()(e, 0), j);
+  std::optional<PositiveDefiniteSolver> solver;
+  {
+    SparseMatrix L = cotan_laplacian(s);
+    L.prune([](Index row, Index col, double) { return (row != 0 && col != 0) || (row == 0 && col == 0); });
+    L.coeffRef(0, 0) = 1.0;
+    solver.emplace(L);
+  }
+  for (Index j0 = 0; j0 < k; j0 += kFieldsPerSolve) {
+    const Index b = std::min(kFieldsPerSolve, k - j0);
+    Eigen::MatrixXd rhs = weighted_codifferential(s, w, alpha.middleCols(j0, b));
+    rhs.row(0).setZero();
+    const Eigen::MatrixXd phi = solver->solve(rhs);
+    for (Index j = 0; j < b; ++j)
+      for (Index e = 0; e < s.num_edges(); ++e) alpha(e, j0 + j) -= phi(s.E()(e, 1), j) - phi(s.E()(e, 0), j);
+  }
+  solver.reset();
 
   // Residuals, one column at a time (|V| scratch instead of |E| x 2g temporaries).
   for (Index f = 0; f < s.num_faces(); ++f)
