@@ -20,10 +20,6 @@ struct BasisArgs {
   Index root = -1;
 };
 
-double since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 double geometric_length(const Surface& s, const Loop& loop) {
   double length = 0;
   for (const Index h : loop) length += s.edge_length(s.edge(h));
@@ -95,7 +91,7 @@ int run(const BasisArgs& args) {
   return 0;
 }
 
-const Registration registration{Command{
+const Registration basis_registration{Command{
     "basis", "homology basis, intersection form and harmonic cohomology basis of a surface",
     [](CLI::App& sub) {
       auto args = std::make_shared<BasisArgs>();

@@ -2,6 +2,7 @@
 // Subcommand registry: each cli/<name>.cpp registers one subcommand with a static Registration.
 // Exit codes: 0 success, 2 bad usage or bad input (homap::InputError), 3 internal failure.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
@@ -26,5 +27,10 @@ struct Registration {
 struct Log {
   static inline int level = 1;  // 0 quiet, 1 info, 2 verbose
 };
+
+/// Seconds of wall time since t0 (the subcommands' timing lines).
+inline double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 }  // namespace homap::cli

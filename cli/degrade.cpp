@@ -36,7 +36,7 @@ Correspondences read_dense(const DegradeArgs& o, const Surface& a, const Surface
   return pairs;
 }
 
-const Registration registration{Command{
+const Registration degrade_registration{Command{
     "degrade",
     "Degrade a dense map as in the paper's Fig. 12: draw samples, keep a subset, permute images (outliers), "
     "displace images along straightest geodesics (noise); writes a --samples file",

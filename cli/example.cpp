@@ -147,7 +147,7 @@ int run_example(const ExampleArgs& o) {
   return 0;
 }
 
-const Registration registration{Command{
+const Registration example_registration{Command{
     "example", "Write the bundled example: two genus-2 surfaces A, B and a handle-twisting map A -> B (.vtpm)",
     [](CLI::App& sub) -> std::function<int()> {
       auto o = std::make_shared<ExampleArgs>();

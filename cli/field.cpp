@@ -195,7 +195,7 @@ int run(const FieldArgs& args) {
   return 0;
 }
 
-const Registration registration{Command{
+const Registration field_registration{Command{
     "field",
     "Carry a harmonic field and/or an n-direction field from A to B along an inferred homology map",
     [](CLI::App& sub) -> std::function<int()> {

@@ -16,7 +16,7 @@ struct GenerateArgs {
   std::string output;
 };
 
-const Registration registration{Command{
+const Registration generate_registration{Command{
     "generate", "Write a procedural closed surface of a given genus (for tests, benchmarks and examples)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<GenerateArgs>();

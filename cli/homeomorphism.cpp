@@ -172,7 +172,7 @@ int run(const HomeomorphismArgs& args) {
   return 0;
 }
 
-const Registration registration{Command{
+const Registration homeomorphism_registration{Command{
     "homeomorphism",
     "A bijective map A <-> B with the inferred homology map (compatible cut graphs + Tutte overlay)",
     [](CLI::App& sub) -> std::function<int()> {

@@ -31,10 +31,6 @@ struct InferArgs {
   int threads = 0;
 };
 
-double since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 std::string format_matrix(const MatrixXi& m, const std::string& indent) {
   std::string out;
   for (Index i = 0; i < m.rows(); ++i) {
@@ -156,7 +152,7 @@ int run_infer(const InferArgs& o) {
   return 0;
 }
 
-const Registration registration{Command{
+const Registration infer_registration{Command{
     "infer", "Infer the homology map A -> B from an input map; writes result.json (docs/result-format.md)",
     [](CLI::App& sub) -> std::function<int()> {
       auto o = std::make_shared<InferArgs>();

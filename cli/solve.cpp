@@ -54,7 +54,7 @@ int run(const SolveArgs& args) {
   return 0;
 }
 
-const Registration registration{Command{
+const Registration solve_registration{Command{
     "solve", "Solve one symplectic matching instance exactly (JSON: gram, target, omega_a, omega_b)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<SolveArgs>();

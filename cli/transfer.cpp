@@ -88,7 +88,7 @@ int run(const TransferArgs& args) {
   return 0;
 }
 
-const Registration registration{Command{
+const Registration transfer_registration{Command{
     "transfer",
     "Map loops on A through an inferred homology map: shortest loops on B in the image classes",
     [](CLI::App& sub) -> std::function<int()> {

@@ -63,7 +63,7 @@ int run(const ViewArgs& args) {
   return 0;
 }
 
-const Registration registration{Command{
+const Registration view_registration{Command{
     "view", "interactive HTML report of a result.json (A and B side by side, cycles, matrices) and viewer exports",
     [](CLI::App& sub) {
       auto args = std::make_shared<ViewArgs>();
