@@ -137,7 +137,7 @@ int run(const LayoutArgs& args) {
   return 0;
 }
 
-const Registration registration{Command{
+const Registration layout_registration{Command{
     "layout",
     "Embed a layout graph of A on B with A's cyclic orders and the inferred homology map (Sec. 6.5)",
     [](CLI::App& sub) -> std::function<int()> {
