@@ -23,6 +23,7 @@ namespace {
 struct LayoutArgs {
   std::string result, mesh_a, mesh_b, layout, output, vtpm, nodes_b;
   bool no_constraint = false;
+  std::size_t max_states = LayoutOptions{}.max_states;
 };
 
 void write_paths(const std::string& path, const Layout& layout, const LayoutSide& side, const std::string& what) {
@@ -76,6 +77,7 @@ int run(const LayoutArgs& args) {
   validate_layout(layout, a);  // crossing given paths are input errors, before any output exists
   LayoutOptions options;
   options.homology_constraint = !args.no_constraint;
+  options.max_states = args.max_states;
   if (!args.nodes_b.empty()) options.node_vertices_b = read_layout_nodes(args.nodes_b, b, layout.nodes.size());
   if (!args.vtpm.empty()) {
     const VertexToPointMap map = read_vtpm(args.vtpm, a, b);
@@ -151,6 +153,9 @@ const Registration layout_registration{Command{
       sub.add_option("--nodes-b", args->nodes_b, "the nodes' vertices on B, one per line");
       sub.add_flag("--no-homology-constraint", args->no_constraint,
                    "B's edges: shortest paths in A's cyclic orders, any class (the paper's Fig. 16d; loses twists)");
+      sub.add_option("--max-states", args->max_states,
+                     "covering-graph states per path search at most (about 40 bytes each); beyond: exit 3")
+          ->check(CLI::Range(std::size_t{1}, std::size_t{2'000'000'000}));
       return [args] { return run(*args); };
     }}};
 

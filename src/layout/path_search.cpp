@@ -60,7 +60,7 @@ std::optional<std::vector<Index>> shortest_node_path(const cut_detail::PeriodMes
     if (it == index.end()) {
       if (states.size() >= max_states)
         throw NumericalError(fmt::format("{}: the homology-cover search exceeded its budget of {} states ({}, {} "
-                                         "vertices)",
+                                         "vertices); raise it with --max-states (LayoutOptions::max_states)",
                                          what, max_states, s.source(), s.num_vertices()));
       it = index.emplace(key, std::int32_t(states.size())).first;
       states.push_back({w, p, d, parent, false});

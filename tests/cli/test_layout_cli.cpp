@@ -185,6 +185,11 @@ TEST_F(LayoutCli, BadInputExitsTwoAndLeavesNothing) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "bad"));
   }
+  // A search budget too small for the constrained closing edges: exit 3, the option named, nothing left behind.
+  const auto r = run(layout(file("layout.txt"), "--vtpm " + file("twist.vtpm") + " --max-states 20" + bad));
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("--max-states"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
 }  // namespace
