@@ -85,19 +85,23 @@ file(GLOB HOMAP_CLI_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(homap_cli ${HOMAP_CLI_SRC})
 set_target_properties(homap_cli PROPERTIES OUTPUT_NAME homap)
 target_link_libraries(homap_cli PRIVATE homap CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
-# CLI11 (header-only, no compiled mode in Debian's 2.1) and nlohmann-json are compiled again in every cli/*.cpp:
-# 12 files, a third of a cold build's CPU. Two unity batches compile them once per core. Off by default under a
-# compiler launcher, where ccache makes cold builds cheap and a batch would make each edit recompile six files.
+# CLI11 (header-only, no compiled mode in Debian's 2.1) and nlohmann-json are compiled again in every cli/*.cpp
+# (12 files, a third of a cold build's CPU), Eigen's dense decompositions in every solver file (17). Two unity
+# batches per target compile them once per core. Off by default under a compiler launcher, where ccache makes cold
+# builds cheap and a batch would make each edit recompile half the target.
 if(CMAKE_CXX_COMPILER_LAUNCHER)
   set(_homap_unity_default OFF)
 else()
   set(_homap_unity_default ON)
 endif()
-option(HOMAP_UNITY_CLI "Compile the CLI's files in two unity batches" ${_homap_unity_default})
-if(HOMAP_UNITY_CLI)
-  list(LENGTH HOMAP_CLI_SRC _n)
-  math(EXPR _batch "(${_n} + 1) / 2")
-  set_target_properties(homap_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${_batch})
+option(HOMAP_UNITY "Compile the CLI's and the solver's files in two unity batches each" ${_homap_unity_default})
+if(HOMAP_UNITY)
+  foreach(_target homap_cli homap_matching)
+    get_target_property(_files ${_target} SOURCES)
+    list(LENGTH _files _n)
+    math(EXPR _batch "(${_n} + 1) / 2")
+    set_target_properties(${_target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${_batch})
+  endforeach()
 endif()
 
 include(cmake/install.cmake)  # cmake --install: headers, libraries, the executable, homapConfig.cmake
