@@ -148,7 +148,7 @@ void grow_loop(Side& side, const LoopRequest& request, std::size_t max_states, R
   // sector's first spoke to the next one is split. The chords and the short sectors of the unrefined star are
   // split in one refinement (one mesh rebuild), a second one only where the chord splits left a sector short.
   // (One spoke per sector for A's loops, which leave and return in different sectors, was tried: it changes A's
-  // loop system so that on the genus-8 bench pair B needed ten times more refinement.)
+  // loop system so that B needs much more refinement; docs/homeomorphism.md has the measurement.)
   const std::size_t need = 2;
   auto short_sectors = [&](std::vector<char>& split) {
     const Surface& s = side.pm.surface();

@@ -58,7 +58,7 @@ HarmonicBasis harmonic_basis(const Surface& s, const HomologyBasis& basis) {
   // Harmonic representative α = ξ − d0 φ with L φ = d0ᵀ ⋆ ξ. L is singular (constants); the right-hand side
   // sums to zero, so pinning φ(0) = 0 (row and column 0 replaced by the identity) solves the full system exactly.
   // The factorization first, then the fields a few at a time: the right-hand sides and potentials are |V| x
-  // kFieldsPerSolve scratch, not |V| x 2g held through the factorization (0.28 GB at 1M vertices, genus 8).
+  // kFieldsPerSolve scratch, not |V| x 2g held through the factorization (docs/harmonic.md, "Cost").
   const Eigen::VectorXd w = cotan_edge_weights(s);
   std::optional<PositiveDefiniteSolver> solver;
   {

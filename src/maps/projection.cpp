@@ -205,7 +205,7 @@ RigidTransform rigid_alignment(const Surface& a, const Surface& b, const Corresp
   }
   for (const auto& [points, side] : {std::pair{&src, "A"}, std::pair{&dst, "B"}}) {
     const Eigen::Matrix3Xd centered = points->colwise() - points->rowwise().mean();
-    // On a dynamic-size copy: JacobiSVD<Matrix3Xd> alone took ~15 s of the compiler's CPU (issue 21).
+    // On a dynamic-size copy: JacobiSVD<Matrix3Xd> costs far more compile time (docs/dependencies.md).
     const Eigen::Vector3d sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(centered).singularValues();
     if (!(sigma[1] > 1e-9 * sigma[0]))
       throw InputError(std::string("rigid alignment: the points on ") + side +
