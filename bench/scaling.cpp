@@ -1,0 +1,222 @@
+// Scaling of the pipeline in the number of vertices and the genus (issue 19's table; BENCHMARKS.md "Scaling").
+// Plain program:
+//   bench_scaling [--sizes 10000,30000,100000,300000,1000000] [--genera 1,4,8,16] [--family ring-chain|plate]
+//                 [--paper-transport] [--csv FILE]
+// Each cell: a generated surface A (generate_surface, the given target vertex count and genus), B = a smooth
+// non-rigid deformation of A with the same connectivity, and the dense vertex-to-point map A -> B that sends
+// each vertex to itself (the true M: A's basis loops read in B's basis, which differs: the bases are geometric). One infer_homology_map with default options (or the paper's
+// fixed-smoothness transport); per stage: wall seconds (StageTimings) and process CPU seconds (all threads,
+// sampled at each stage's end), and the process's peak memory during the cell. Stages: basis = tree-cotree bases
+// + intersection forms of A and B; harmonic = both harmonic bases (+ A's periodic potentials); transport = the
+// map's transport and decoding (building the map, consensus weights included, is timed as `map`); solve; the
+// confidence report; total = map + infer. The last lines fit time ≈ c·n^k per genus and stage (least squares in
+// log-log over the sizes, CPU seconds).
+#include <sys/resource.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "homap/generate.h"
+#include "homap/homology.h"
+#include "homap/infer.h"
+#include "homap/maps.h"
+#include "../tests/test_meshes.h"
+#include "measure.h"
+
+namespace {
+
+using namespace homap;
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+double peak_memory_mb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      double kb = 0;
+      status >> kb;
+      return kb / 1024.0;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return 0;
+}
+
+std::vector<long> parse_list(const char* text) {
+  std::vector<long> out;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) out.push_back(std::stol(item));
+  return out;
+}
+
+const std::vector<std::string> kStages = {"map", "basis", "harmonic", "transport", "solve", "confidence", "total"};
+
+struct Cell {
+  int genus = 0;
+  Index vertices = 0;
+  std::map<std::string, double> wall, cpu;
+  double peak_mb = 0;
+  bool correct = false;
+  std::string support;
+};
+
+Cell run_cell(int genus, Index target, SurfaceFamily family, bool paper_transport) {
+  GenerateOptions g;
+  g.genus = genus;
+  g.target_vertices = target;
+  g.family = family;
+  const Surface a = generate_surface(g);
+  const Surface b = test::deformed(a);
+  Cell cell;
+  cell.genus = genus;
+  cell.vertices = a.num_vertices();
+  for (const std::string& s : kStages) cell.wall[s] = cell.cpu[s] = 0;
+  std::vector<SurfacePoint> image(size_t(a.num_vertices()));
+  for (Index v = 0; v < a.num_vertices(); ++v) image[size_t(v)] = vertex_point(b, v);
+
+  reset_peak_memory();
+  TransportOptions transport;
+  if (paper_transport) {
+    transport.automatic_smoothness = false;
+    transport.consensus_weights = false;
+  }
+  double cpu = process_cpu_seconds();
+  const double cpu0 = cpu;
+  const auto t0 = bench::Clock::now();
+  const std::unique_ptr<InputMap> map =
+      make_correspondence_map(a, b, vertex_correspondences(a, image), "vtpm", 0, transport);
+  cell.wall["map"] = bench::seconds_since(t0);
+  cell.cpu["map"] = process_cpu_seconds() - cpu;
+  cpu = process_cpu_seconds();
+  InferOptions options;
+  options.on_stage = [&](const std::string& stage, double) {
+    const double now = process_cpu_seconds();
+    cell.cpu[stage] += now - cpu;
+    cpu = now;
+  };
+  const InferResult result = infer_homology_map(a, b, *map, options);
+  cell.wall["basis"] = result.timings.basis;
+  cell.wall["harmonic"] = result.timings.harmonic;
+  cell.wall["transport"] = result.timings.transport;
+  cell.wall["solve"] = result.timings.solve;
+  cell.wall["confidence"] = result.timings.confidence;
+  cell.wall["total"] = bench::seconds_since(t0);
+  cell.cpu["total"] = process_cpu_seconds() - cpu0;
+  cell.peak_mb = peak_memory_mb();
+  // The identity on shared connectivity: column k of the true M is the class of A's k-th basis loop, read on B.
+  const MatrixXi& M = result.matching.homology_map;
+  MatrixXi truth(M.rows(), M.cols());
+  for (Index k = 0; k < Index(result.basis_a.loops.size()); ++k)
+    truth.col(k) = homology_coordinates(b, result.basis_b, result.basis_a.loops[size_t(k)]);
+  cell.correct = M == truth;
+  cell.support = to_string(result.confidence.support);
+  return cell;
+}
+
+// Least-squares slope of log y over log x.
+double fitted_exponent(const std::vector<double>& x, const std::vector<double>& y) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (!(y[i] > 0)) continue;
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly, ++n;
+  }
+  if (n < 2) return NAN;
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<long> sizes = {10000, 30000, 100000, 300000, 1000000}, genera = {1, 4, 8, 16};
+  SurfaceFamily family = SurfaceFamily::RingChain;
+  bool paper_transport = false;
+  std::string csv_path;
+  for (int i = 1; i < argc; ++i) {
+    const bool value = i + 1 < argc;
+    if (!std::strcmp(argv[i], "--sizes") && value) sizes = parse_list(argv[++i]);
+    else if (!std::strcmp(argv[i], "--genera") && value) genera = parse_list(argv[++i]);
+    else if (!std::strcmp(argv[i], "--family") && value) {
+      const std::string f = argv[++i];
+      if (f != "ring-chain" && f != "plate") {
+        std::fprintf(stderr, "bench_scaling: --family must be ring-chain or plate, got %s\n", f.c_str());
+        return 2;
+      }
+      family = f == "plate" ? SurfaceFamily::PerforatedPlate : SurfaceFamily::RingChain;
+    } else if (!std::strcmp(argv[i], "--paper-transport")) paper_transport = true;
+    else if (!std::strcmp(argv[i], "--csv") && value) csv_path = argv[++i];
+    else {
+      std::fprintf(stderr,
+                   "usage: bench_scaling [--sizes N,N,...] [--genera G,G,...] [--family ring-chain|plate] "
+                   "[--paper-transport] [--csv FILE]\n");
+      return 2;
+    }
+  }
+  std::FILE* csv = csv_path.empty() ? nullptr : std::fopen(csv_path.c_str(), "w");
+  if (!csv_path.empty() && !csv) {
+    std::fprintf(stderr, "bench_scaling: cannot write %s\n", csv_path.c_str());
+    return 2;
+  }
+  if (csv) {
+    std::fprintf(csv, "genus,vertices");
+    for (const std::string& s : kStages) std::fprintf(csv, ",%s_wall,%s_cpu", s.c_str(), s.c_str());
+    std::fprintf(csv, ",peak_mb,correct,support\n");
+  }
+  std::printf("Seconds as wall / CPU (process, all threads). Transport: %s.\n\n",
+              paper_transport ? "paper (fixed w = 1e-3, no consensus)" : "default");
+  std::printf("| g | V |");
+  for (const std::string& s : kStages) std::printf(" %s |", s.c_str());
+  std::printf(" peak MB | M right | support |\n|---|---|");
+  for (size_t i = 0; i < kStages.size(); ++i) std::printf("---|");
+  std::printf("---|---|---|\n");
+  std::map<int, std::vector<Cell>> by_genus;
+  for (long g : genera)
+    for (long n : sizes) {
+      const Cell c = run_cell(int(g), Index(n), family, paper_transport);
+      std::printf("| %d | %ld |", c.genus, long(c.vertices));
+      for (const std::string& s : kStages) std::printf(" %.3f / %.3f |", c.wall.at(s), c.cpu.at(s));
+      std::printf(" %.0f | %s | %s |\n", c.peak_mb, c.correct ? "yes" : "NO", c.support.c_str());
+      std::fflush(stdout);
+      if (csv) {
+        std::fprintf(csv, "%d,%ld", c.genus, long(c.vertices));
+        for (const std::string& s : kStages) std::fprintf(csv, ",%.4f,%.4f", c.wall.at(s), c.cpu.at(s));
+        std::fprintf(csv, ",%.0f,%d,%s\n", c.peak_mb, int(c.correct), c.support.c_str());
+        std::fflush(csv);
+      }
+      by_genus[c.genus].push_back(c);
+    }
+  std::printf("\nFitted exponent k of CPU time ~ n^k (least squares over the sizes):\n\n| g |");
+  for (const std::string& s : kStages) std::printf(" %s |", s.c_str());
+  std::printf("\n|---|");
+  for (size_t i = 0; i < kStages.size(); ++i) std::printf("---|");
+  std::printf("\n");
+  for (const auto& [g, cells] : by_genus) {
+    std::printf("| %d |", g);
+    for (const std::string& s : kStages) {
+      std::vector<double> x, y;
+      for (const Cell& c : cells) {
+        x.push_back(double(c.vertices));
+        y.push_back(c.cpu.at(s));
+      }
+      std::printf(" %.2f |", fitted_exponent(x, y));
+    }
+    std::printf("\n");
+  }
+  if (csv) std::fclose(csv);
+  return 0;
+}
