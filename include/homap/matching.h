@@ -4,6 +4,7 @@
 // solved to proven optimality by homap's own branch and bound (no external MIQCP solver).
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct MatchingOptions {
   /// Extra seconds (within time_limit) spent on proving the runner-up once the optimum is proven; the
   /// runner-up found so far is reported with runner_up_proven = false when this runs out.
   double runner_up_time_limit = 2.0;
+  /// Stop as soon as the certified lower bound reaches this objective (status Cutoff): for callers that only need
+  /// to know that no feasible matrix is below it (the other orientation's solve, docs/orientation.md). A matrix
+  /// below it is still found and proven optimal as without a cutoff. Not NaN.
+  double cutoff = std::numeric_limits<double>::infinity();
   /// Threads searching the root's subtrees (0: one per core). The search does not depend on it: answers and
   /// node counts are the same for every thread count (subtrees start from incumbents committed in order), so
   /// only the time differs. Heuristics pauses run on one more thread beside them when threads > 1.
@@ -38,8 +43,9 @@ struct MatchingOptions {
   std::function<void(double, double, double, long long)> progress;
 };
 
-enum class MatchingStatus { Optimal, TimeLimit };
-std::string to_string(MatchingStatus status);  // "optimal" | "time_limit"
+/// Cutoff: the lower bound reached MatchingOptions::cutoff before the optimum was proven.
+enum class MatchingStatus { Optimal, TimeLimit, Cutoff };
+std::string to_string(MatchingStatus status);  // "optimal" | "time_limit" | "cutoff"
 
 struct MatchingResult {
   MatrixXi cohomology_map;  ///< M̄ (verified: integer, M̄ Ω_A M̄ᵀ = Ω_B, det ±1)

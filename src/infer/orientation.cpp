@@ -71,6 +71,10 @@ OrientedSolve solve_oriented(const MatchingProblem& problem, const MatchingOptio
   Orientation first = mode == OrientationMode::Reversing ? Orientation::Reversing : Orientation::Preserving;
   if (mode == OrientationMode::Auto && ev.form_sign < 0) first = Orientation::Reversing;  // usually the winner
   MatchingResult chosen = solve(problem, first, options);
+  // The decision needs only whether the rival comes within kMinOrientationMargin of the answer: once its bound
+  // is past that, searching on would only sharpen a margin that is already decisive (a clean genus-8 map spent its
+  // whole time limit there).
+  secondary.cutoff = chosen.objective + kMinOrientationMargin * (chosen.unit > 0 ? chosen.unit : 1.0);
   MatchingResult rival = solve(problem, other(first), secondary);
   ev.orientation = first;
   if (mode == OrientationMode::Auto) {

@@ -59,7 +59,14 @@ MatrixXl check_omega(const MatrixXi& omega, Eigen::Index n, const char* name) {
 
 }  // namespace
 
-std::string to_string(MatchingStatus status) { return status == MatchingStatus::Optimal ? "optimal" : "time_limit"; }
+std::string to_string(MatchingStatus status) {
+  switch (status) {
+    case MatchingStatus::Optimal: return "optimal";
+    case MatchingStatus::Cutoff: return "cutoff";
+    case MatchingStatus::TimeLimit: break;
+  }
+  return "time_limit";
+}
 
 bool is_symplectic(const MatrixXi& M, const MatrixXi& omega_a, const MatrixXi& omega_b) {
   const Eigen::Index n = M.rows();
@@ -146,6 +153,7 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
   if (!(options.runner_up_gap >= 0) || !std::isfinite(options.runner_up_gap))
     throw InputError("matching: runner_up_gap must be finite and >= 0");
   if (!(options.runner_up_time_limit >= 0)) throw InputError("matching: runner_up_time_limit must be >= 0");
+  if (std::isnan(options.cutoff)) throw InputError("matching: cutoff must not be NaN");
   if (options.threads < 0 || options.threads > MatchingOptions::kMaxThreads)
     throw InputError("matching: threads must be between 0 (one per core) and " +
                      std::to_string(MatchingOptions::kMaxThreads) + ", got " + std::to_string(options.threads));
@@ -178,7 +186,7 @@ MatchingResult solve_symplectic_matching(const MatchingProblem& problem, const M
   result.homology_map = homology_map_of(out.best, "result");
   result.objective = matching_objective(problem, result.cohomology_map);
   result.lower_bound = std::min(out.lower_bound, result.objective);
-  result.status = out.optimal ? MatchingStatus::Optimal : MatchingStatus::TimeLimit;
+  result.status = out.optimal ? MatchingStatus::Optimal : out.cut_off ? MatchingStatus::Cutoff : MatchingStatus::TimeLimit;
   result.nodes = out.nodes;
   if (out.second) {
     MatrixXi second = to_int(*out.second);

@@ -66,6 +66,7 @@ SolverOutput Solver::run() {
   const double base =
       budget_.stopped() ? std::min(columns, best_objective()) : root_bound(L, root, best_objective());
   lower_ = std::min(base, best_objective());
+  bool cut_off = lower_ >= opt_.cutoff;
   const bool hard = !budget_.stopped() && best_objective() - base > kPairSlack * problem_.s;
   if (hard) {
     if (target_ == Target::C && !budget_.dive_cut()) search_projected_target(best_matrix());
@@ -83,7 +84,7 @@ SolverOutput Solver::run() {
       return false;
     }
   };
-  for (double slack = problem_.s / 4; !budget_.stopped();) {
+  for (double slack = problem_.s / 4; !cut_off && !budget_.stopped();) {
     level_ = base + slack;
     if (!search_level() || budget_.stopped()) break;
     double reached = threshold();
@@ -100,6 +101,10 @@ SolverOutput Solver::run() {
     if (!opt_.runner_up || reached < level_ || second_objective() < level_) runner_up_proven = true;
     lower_ = optimum_proven ? best_objective() : std::max(lower_, level_);
     report_progress(true);
+    if (!optimum_proven && lower_ >= opt_.cutoff) {
+      cut_off = true;
+      break;
+    }
     if (optimum_proven && runner_up_proven) break;
     if (!std::isfinite(level_)) break;
     slack *= 2;
@@ -109,6 +114,7 @@ SolverOutput Solver::run() {
   out.objective = best->objective;
   out.lower_bound = optimum_proven ? best->objective : std::min(lower_, best->objective);
   out.optimal = optimum_proven;
+  out.cut_off = cut_off && !optimum_proven;
   out.runner_up_proven = runner_up_proven && optimum_proven;
   if (second && second->objective < best->objective + ru_gap_) {
     out.second = second->M;

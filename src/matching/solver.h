@@ -11,6 +11,7 @@ struct SolverOutput {
   MatrixXl best;
   double objective = 0, lower_bound = 0;
   bool optimal = false;
+  bool cut_off = false;  // the lower bound reached MatchingOptions::cutoff first
   std::optional<MatrixXl> second;
   double second_objective = 0;
   bool runner_up_proven = false;

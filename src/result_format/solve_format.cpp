@@ -110,10 +110,12 @@ MatchingResult parse_solve_output(const json& doc, const std::string& source) {
   r.objective = number(doc, "objective", source);
   r.lower_bound = number(doc, "lower_bound", source);
   const json& status = required(doc, "status", source);
-  if (status != "optimal" && status != "time_limit")
-    throw InputError(key_path(source, "status") + ": expected \"optimal\" or \"time_limit\", got " +
+  if (status != "optimal" && status != "time_limit" && status != "cutoff")
+    throw InputError(key_path(source, "status") + ": expected \"optimal\", \"time_limit\" or \"cutoff\", got " +
                      status.dump().substr(0, 80));
-  r.status = status == "optimal" ? MatchingStatus::Optimal : MatchingStatus::TimeLimit;
+  r.status = status == "optimal"  ? MatchingStatus::Optimal
+             : status == "cutoff" ? MatchingStatus::Cutoff
+                                  : MatchingStatus::TimeLimit;
   const json& nodes = required(doc, "nodes", source);
   if (!nodes.is_number_integer() || nodes.get<long long>() < 0)
     throw InputError(key_path(source, "nodes") + ": expected a non-negative integer");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
@@ -497,6 +498,59 @@ TEST(Matching, RunnerUpOffProvesOnlyTheOptimum) {
   EXPECT_EQ(r.status, MatchingStatus::Optimal);
   const MatchingResult full = solve_symplectic_matching(inst.problem, {});
   EXPECT_EQ(full.cohomology_map, r.cohomology_map);
+}
+
+// A cutoff above the optimum changes nothing (the optimum is below it, so it is found and proven as without);
+// one below the optimum stops the search with a certified bound at or past the cutoff and a verified matrix.
+TEST(Matching, CutoffAboveTheOptimumKeepsTheAnswerBelowItStopsWithACertifiedBound) {
+  for (int g : {2, 3, 5})
+    for (double sigma : {0.1, 0.3}) {
+      const auto inst = planted_matching_instance(g, sigma, 30, g % 2 == 0, 500 + g);
+      MatchingOptions plain;
+      plain.runner_up = false;
+      const MatchingResult full = solve_symplectic_matching(inst.problem, plain);
+      ASSERT_EQ(full.status, MatchingStatus::Optimal);
+      MatchingOptions above = plain;
+      above.cutoff = full.objective + 0.5 * full.unit;
+      const MatchingResult a = solve_symplectic_matching(inst.problem, above);
+      expect_valid(inst.problem, a);
+      EXPECT_EQ(a.status, MatchingStatus::Optimal) << "g=" << g << " sigma=" << sigma;
+      EXPECT_EQ(a.cohomology_map, full.cohomology_map);
+      EXPECT_DOUBLE_EQ(a.objective, full.objective);
+      for (double fraction : {0.0, 0.5}) {
+        MatchingOptions below = plain;
+        below.cutoff = fraction * full.objective;
+        const MatchingResult b = solve_symplectic_matching(inst.problem, below);
+        expect_valid(inst.problem, b);
+        EXPECT_LE(b.lower_bound, full.objective + 1e-9);  // still a valid bound
+        EXPECT_GE(b.objective, full.objective - 1e-9);
+        if (b.status == MatchingStatus::Cutoff) EXPECT_GE(b.lower_bound, below.cutoff);
+        else EXPECT_EQ(b.status, MatchingStatus::Optimal) << "g=" << g << " sigma=" << sigma;
+      }
+    }
+  // A noiseless target is exactly the planted (preserving) matrix, so every other integer matrix costs at least
+  // λ_min(G), and no matrix of the reversed forms is below λ_min / 2: that cutoff must end the reversed solve
+  // with the bound certified past it (the orientation check's case).
+  const auto inst = planted_matching_instance(6, 0.0, 50, false, 9);
+  MatchingProblem reversed = inst.problem;
+  reversed.omega_a = -inst.problem.omega_a;
+  const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(inst.problem.gram).eigenvalues()(0);
+  MatchingOptions options;
+  options.runner_up = false;
+  options.cutoff = 0.5 * lowest;
+  const MatchingResult r = solve_symplectic_matching(reversed, options);
+  expect_valid(reversed, r);
+  ASSERT_EQ(r.status, MatchingStatus::Cutoff);
+  EXPECT_GE(r.lower_bound, options.cutoff);
+  EXPECT_GT(r.objective, options.cutoff);
+  EXPECT_EQ(to_string(r.status), "cutoff");
+}
+
+TEST(MatchingInput, RejectsNanCutoff) {
+  const auto inst = planted_matching_instance(2, 0.1, 30, false, 1);
+  MatchingOptions options;
+  options.cutoff = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(solve_symplectic_matching(inst.problem, options), InputError);
 }
 
 // Near the optimum of a low-noise instance every column takes its cheapest point, so "the column of least
