@@ -55,16 +55,7 @@ MatchingProblem matching_problem(const PreparedPair& prepared, const Surface& b,
     problem.target = llt.solve(WBB.transpose() * Y);
     const double y_norm = (Y.array().square().colwise() * w.array()).sum();
     residual = std::max(0.0, y_norm - (problem.target.transpose() * problem.gram * problem.target).trace());
-    if (fields) {
-      for (Index j = 0; j < n; ++j) {
-        Eigen::VectorXd wj(b.num_edges());
-        for (Index e = 0; e < b.num_edges(); ++e)
-          wj[e] = w[e] * std::abs((*fields)(b.E()(e, 0), j)) * std::abs((*fields)(b.E()(e, 1), j));
-        const Eigen::MatrixXd WjBB = wj.asDiagonal() * BB;
-        const Eigen::LLT<Eigen::MatrixXd> weighted(BB.transpose() * WjBB);
-        if (weighted.info() == Eigen::Success) problem.target.col(j) = weighted.solve(WjBB.transpose() * Y.col(j));
-      }
-    }
+    if (fields) problem.target = closed_weighted_targets(b, BB, w, *fields, Y, problem.target);
   }
   if (residual_constant) *residual_constant = residual;
   if (period_matrix) *period_matrix = loop_integrals(b, prepared.basis_b.loops, Y);

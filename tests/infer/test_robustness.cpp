@@ -2,6 +2,11 @@
 // answer determined. On the paper's data (skipped when ../shared/data is absent) and on a synthetic torus.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <complex>
+
 #include "homap/degrade.h"
 #include "homap/infer.h"
 #include "homap/io.h"
@@ -159,7 +164,7 @@ TEST(Robustness, ANearTieIsAmbiguousEvenWhenTheResamplesAgree) {
 TEST(Robustness, ModulusWeightsIgnoreWhereTheTransportCancelledOut) {
   // Identity torus, exact fields except on a band of a quarter of the long way around, where the transported
   // values do not wind and have modulus 0.05 (contradicting data averaged out). Unweighted, the band pulls each
-  // winding column toward 0; weighted by |z_p| |z_q|, the rest of the torus fixes the class.
+  // winding column toward 0; weighted by |z_p| |z_q|, the rest of the torus mostly fixes the class.
   const Surface t = test::grid_torus(48, 16);
   const PreparedPair prepared = prepare_pair(t, t);
   Eigen::MatrixXcd z = prepared.potentials_a;
@@ -173,12 +178,89 @@ TEST(Robustness, ModulusWeightsIgnoreWhereTheTransportCancelledOut) {
   };
   const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(2, 2);
   const double plain = (target(nullptr) - identity).norm(), weighted = (target(&z) - identity).norm();
+  // The penalty on the exact part (kExactPenalty, far above the band's |z_p| |z_q| = 0.0025) keeps the band
+  // from carrying the class the way a real twist band would; it still pulls a little (measured 0.26 -> 0.16).
   EXPECT_GT(plain, 0.2);
-  EXPECT_LT(weighted, 0.02);
-  // Unit-modulus fields (operator maps) give the plain fit.
-  Eigen::MatrixXcd unit = z;
-  for (Index i = 0; i < unit.size(); ++i) unit.data()[i] /= std::abs(unit.data()[i]);
-  EXPECT_LT((target(&unit) - target(nullptr)).norm(), 1e-9);
+  EXPECT_LT(weighted, 0.7 * plain);
+}
+
+// The fit of Eq. (18) with or without fields (modulus weights) under `metric`.
+Eigen::MatrixXd fitted_target(const PreparedPair& prepared, const Surface& t, const Eigen::MatrixXcd& z,
+                              const Eigen::MatrixXcd* fields, FormMetric metric = FormMetric::EdgeSum) {
+  return infer_detail::matching_problem(prepared, t, decode_forms(t, z), Objective::Alignment, metric,
+                                        Orientation::Preserving, nullptr, nullptr, fields)
+      .target;
+}
+
+Eigen::MatrixXcd unit_modulus(Eigen::MatrixXcd z) {
+  for (Index i = 0; i < z.size(); ++i) z.data()[i] /= std::abs(z.data()[i]);
+  return z;
+}
+
+TEST(Robustness, ModulusWeightsWithUnitModuliGiveThePlainHodgeFit) {
+  // Unit moduli (operator maps, exact samples) and the Hodge metric, in which B's harmonic forms are orthogonal
+  // to every exact form: the exact part of the weighted fit has nothing to take up. A map that is not an isometry
+  // (a smooth reparametrization of the identity) so that the decoded forms do have an exact part.
+  const Surface t = test::grid_torus(40, 14);
+  const PreparedPair prepared = prepare_pair(t, t);
+  Eigen::MatrixXcd z = prepared.potentials_a;
+  for (Index v = 0; v < t.num_vertices(); ++v)
+    z.row(v) *= std::exp(std::complex<double>(
+        0, 0.8 * std::sin(2 * M_PI * double(v / 14) / 40) * (1 + std::cos(2 * M_PI * double(v % 14) / 14))));
+  const Eigen::MatrixXd plain = fitted_target(prepared, t, z, nullptr, FormMetric::Hodge);
+  EXPECT_LT((fitted_target(prepared, t, z, &z, FormMetric::Hodge) - plain).norm(), 1e-6 * plain.norm());
+  // Not vacuous: the decoded forms have an exact part, and varying moduli do move the weighted fit.
+  const Eigen::MatrixXd Y = decode_forms(t, z);
+  EXPECT_GT((Y - prepared.harmonic_b.forms * plain).norm(), 0.1 * Y.norm());
+  Eigen::MatrixXcd varying = z;
+  for (Index v = 0; v < t.num_vertices(); ++v) varying.row(v) *= v / 14 < 20 ? 1.0 : 0.1;
+  EXPECT_GT((fitted_target(prepared, t, z, &varying, FormMetric::Hodge) - plain).norm(), 1e-3);
+}
+
+TEST(Robustness, ModulusWeightsKeepATwistInANarrowLowModulusBand) {
+  // homap example's failure of the former harmonic-only weighting (docs/robustness.md): every field gains one
+  // extra turn around the long way within a band of 3 of 48 rings, where noise would lower the transported
+  // modulus to 0.2 (the samples there wind fast). The band holds all of the twist's evidence; the rest of the
+  // torus looks untwisted. The fit with an exact part keeps the twisted class; the harmonic-only weighted fit (the
+  // limit of an infinite exact penalty, computed here) loses most of it.
+  const Surface t = test::grid_torus(48, 16);
+  const PreparedPair prepared = prepare_pair(t, t);
+  Eigen::MatrixXcd twisted = prepared.potentials_a, lowered;
+  for (Index v = 0; v < t.num_vertices(); ++v) {
+    const double ring = double(v / 16), s = std::clamp((ring - 20) / 3, 0.0, 1.0);  // 0 -> 1 across rings 20..23
+    twisted.row(v) *= std::exp(std::complex<double>(0, 2 * M_PI * s));
+  }
+  lowered = twisted;
+  for (Index v = 0; v < t.num_vertices(); ++v)
+    if (v / 16 >= 20 && v / 16 <= 23) lowered.row(v) *= 0.5;
+  const Eigen::MatrixXd truth = fitted_target(prepared, t, twisted, nullptr);  // the twisted class, unit moduli
+  const Eigen::MatrixXd untwisted = fitted_target(prepared, t, prepared.potentials_a, nullptr);
+  ASSERT_GT((truth - untwisted).norm(), 0.9);  // the twist moves the target by about one unit
+  const Eigen::MatrixXd kept = fitted_target(prepared, t, lowered, &lowered);
+  EXPECT_LT((kept - truth).norm(), 0.2 * (truth - untwisted).norm());  // measured 0.12 of the twist
+  // Harmonic-only weighted least squares of the same forms: column j in W_j = |z_j(p)| |z_j(q)|.
+  const Eigen::MatrixXd& BB = prepared.harmonic_b.forms;
+  const Eigen::MatrixXd Y = decode_forms(t, lowered);
+  Eigen::MatrixXd harmonic_only(BB.cols(), Y.cols());
+  for (Index j = 0; j < Y.cols(); ++j) {
+    Eigen::VectorXd w(t.num_edges());
+    for (Index e = 0; e < t.num_edges(); ++e)
+      w[e] = std::abs(lowered(t.E()(e, 0), j)) * std::abs(lowered(t.E()(e, 1), j));
+    const Eigen::MatrixXd WB = w.asDiagonal() * BB;
+    harmonic_only.col(j) = (BB.transpose() * WB).llt().solve(WB.transpose() * Y.col(j));
+  }
+  EXPECT_GT((harmonic_only - truth).norm(), 0.5 * (truth - untwisted).norm());  // measured 0.73
+}
+
+TEST(Robustness, ModulusWeightsAreDeterministic) {
+  const Surface t = test::grid_torus(24, 12);
+  const PreparedPair prepared = prepare_pair(t, t);
+  Eigen::MatrixXcd z = prepared.potentials_a;
+  for (Index v = 0; v < t.num_vertices(); ++v) z.row(v) *= 0.3 + 0.7 * double(v % 5) / 4;
+  EXPECT_EQ(fitted_target(prepared, t, z, &z), fitted_target(prepared, t, z, &z));
+  // Rescaling every modulus by one factor rescales W_j and the penalty's share, not the class: close, not equal.
+  Eigen::MatrixXcd half = 0.5 * unit_modulus(z);
+  EXPECT_LT((fitted_target(prepared, t, half, &half) - fitted_target(prepared, t, z, nullptr)).norm(), 0.05);
 }
 
 TEST(Robustness, ModulusWeightsKeepKomainusHandlesUnderNoise) {
