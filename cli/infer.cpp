@@ -212,9 +212,9 @@ const Registration infer_registration{Command{
                      "cross-validation) or a number in (0, 1e6]")
           ->check(auto_or_finite_in(0, limits::kMaxSmoothness));
       sub.add_flag("--modulus-weights", o->modulus_weights,
-                   "point maps: weight Eq. 18's fit by the transported fields' modulus (keeps thin handles under "
-                   "noise, discounts concentrated twists; columns where the plain fit answers otherwise are "
-                   "reported ambiguous; docs/robustness.md)");
+                   "point maps: weight Eq. 18's fit by the transported fields' modulus, with an exact part that "
+                   "keeps twists in narrow bands (keeps thin handles under noise; columns where the plain fit "
+                   "answers otherwise are reported ambiguous; docs/robustness.md)");
       sub.add_option("--report", o->report, "also write a self-contained interactive HTML report");
       return [o] { return run_infer(*o); };
     }}};

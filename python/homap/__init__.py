@@ -503,8 +503,8 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
     answer does not depend on it); ``orientation`` "auto" (decided by the data: both constraints Mᵀ Ω_B M = ±Ω_A
     are solved and the better kept, with a warning when they are close), "preserving" or "reversing" (forced;
     a warning when the data favour the other), docs/orientation.md. ``modulus_weights`` (point maps, as
-    ``--modulus-weights``): weight the fit of Eq. (18) by the transported fields' modulus; keeps thin handles under
-    heavy noise but discounts a twist concentrated in a narrow band, so columns where the plain fit answers
+    ``--modulus-weights``): weight the fit of Eq. (18) by the transported fields' modulus, with an exact part so that a
+    twist in a narrow band is kept; keeps thin handles under heavy noise; columns where the plain fit answers
     otherwise are reported ambiguous (docs/robustness.md).
 
     ``report``: a path: also write the interactive HTML report there, as ``homap infer --report`` (the result,

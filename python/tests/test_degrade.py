@@ -67,20 +67,22 @@ def test_bad_arguments(example, tmp_path):
     assert p.returncode == 2 and "keep (20)" in p.stderr and not out.exists()
 
 
-def test_modulus_weights_never_make_the_concentrated_twist_confidently_wrong(example):
-    # homap example's twist sits in a narrow band, where noise lowers the transported modulus most: the weighted
-    # fit loses the twist at 4 % noise (docs/robustness.md), and the plain fit's different answer must show.
+def test_modulus_weights_keep_the_concentrated_twist(example):
+    # homap example's twist sits in a narrow band, where noise lowers the transported modulus most: the former,
+    # harmonic-only weighted fit answered the untwisted map at 4 % noise (seeds 1-3); the fit with an exact part
+    # keeps the twist (docs/robustness.md, section 3).
+    truth = example["cli"]["homology_map"]
     samples = homap.degrade(*mesh_args(example), vtpm=example["vtpm"], noise=0.04, seed=2)
     plain = homap.infer(*mesh_args(example), samples=samples)
     weighted = homap.infer(*mesh_args(example), samples=samples, modulus_weights=True)
     assert plain.settings["modulus_weights"] is False and weighted.settings["modulus_weights"] is True
-    assert plain.homology_map.tolist() == example["cli"]["homology_map"]
-    assert weighted.homology_map.tolist() != example["cli"]["homology_map"]
-    assert not weighted.determined
-    assert any("without modulus weights" in w for w in weighted.confidence["warnings"])
+    assert plain.homology_map.tolist() == truth
+    assert weighted.homology_map.tolist() == truth
+    # Same answer, so each reported fit is at least the plain one's (the larger of the weighted and plain fits).
+    assert all(w["fit"] >= p["fit"] - 1e-12 for w, p in zip(weighted.confidence["columns"],
+                                                            plain.confidence["columns"]))
     with pytest.raises(ValueError, match="modulus_weights"):
         homap.infer(*mesh_args(example), samples=samples, modulus_weights="yes")
-
 
 
 def test_a_twist_lost_in_the_noise_is_never_reported_determined(example):

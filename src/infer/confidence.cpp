@@ -62,12 +62,17 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
   // fit answers otherwise, the map does not decide between them (docs/robustness.md).
   std::vector<int> weight_dependent;
   if (options.modulus_weights && options.objective == Objective::Alignment && map.correspondences()) {
-    const MatrixXi plain = solve_symplectic_matching(
-        infer_detail::matching_problem(prepared, b, r.transported_forms, options.objective, options.metric,
-                                       r.orientation.orientation),
-        quick).cohomology_map;
-    for (Index j = 0; j < n; ++j)
+    const MatchingProblem unweighted = infer_detail::matching_problem(
+        prepared, b, r.transported_forms, options.objective, options.metric, r.orientation.orientation);
+    const MatrixXi plain = solve_symplectic_matching(unweighted, quick).cohomology_map;
+    for (Index j = 0; j < n; ++j) {
       if (plain.col(j) != m.cohomology_map.col(j)) weight_dependent.push_back(int(j));
+      // The answer must fit the plain target too: where the weighted one is closer to a wrong answer than the
+      // plain one (homap example's twist lost to 80 % outliers: fit 0.26 weighted, 0.33 plain), the plain says so.
+      const Eigen::VectorXd mj = m.cohomology_map.col(j).cast<double>();
+      const Eigen::VectorXd e = unweighted.target.col(j) - mj;
+      c.columns[size_t(j)].fit = std::max(c.columns[size_t(j)].fit, std::sqrt(e.dot(G * e) / mj.dot(G * mj)));
+    }
   }
 
   const bool near_tie = c.resamples > 0 && m.runner_up && c.evidence < kNearTieEvidence;
