@@ -1,10 +1,13 @@
 // End-to-end timing of `infer` on every reference pair: per-stage medians over several runs.
 // Usage: bench_pipeline [runs=5] [data_dir=../shared/data/reference] [--paper-transport]   (a Markdown table)
 // --paper-transport: the paper's fixed smoothness (w = 1e-3), no consensus weights, no resampled inferences.
+// --answers FILE: also writes each pair's answer of the last run (M, chosen smoothness, objective, confidence per
+// column) to FILE, to compare the answers of two builds.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -27,10 +30,13 @@ using bench::median;
 int main(int argc, char** argv) {
   std::vector<std::string> positional;
   bool paper = false;
+  std::string answers_file;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--paper-transport")
       paper = true;
+    else if (arg == "--answers" && i + 1 < argc)
+      answers_file = argv[++i];
     else
       positional.push_back(arg);
   }
@@ -48,12 +54,14 @@ int main(int argc, char** argv) {
     return 0;
   }
   const std::vector<bench::ReferencePair> pairs = bench::reference_pairs(transport);
+  std::ofstream answers;
+  if (!answers_file.empty()) answers.open(answers_file);
   std::printf("| pair | g | V_A | V_B | load | basis | harmonic | map+transport | solve | confidence | total | status | "
               "support |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const bench::ReferencePair& p : pairs) {
     std::vector<double> load, basis, harmonic, transport, solve, confidence, total;
-    std::string status, support;
+    std::string status, support, answer;
     Index va = 0, vb = 0;
     int genus = 0;
     for (int run = 0; run < runs; ++run) {
@@ -76,11 +84,23 @@ int main(int argc, char** argv) {
       status = to_string(r.matching.status);
       support = paper ? "-" : to_string(r.confidence.support);
       va = a.num_vertices(), vb = b.num_vertices(), genus = r.genus;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " | w %g | objective %.12g | runner-up %.12g | support %s |", r.map_stats.smoothness,
+                    r.matching.objective, r.matching.runner_up_objective, support.c_str());
+      answer = p.name + " | M";
+      for (Index i = 0; i < r.matching.homology_map.size(); ++i)
+        answer.append(" ").append(std::to_string(r.matching.homology_map.data()[i]));
+      answer += buf;
+      for (const ColumnConfidence& c : r.confidence.columns) {
+        std::snprintf(buf, sizeof buf, " %s (agreement %.3f, fit %.6f)", to_string(c.support).c_str(), c.agreement, c.fit);
+        answer += buf;
+      }
     }
     std::printf("| %s | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.4f | %.3f | %.3f | %s | %s |\n", p.name.c_str(),
                 genus, va, vb, median(load), median(basis), median(harmonic), median(transport), median(solve),
                 median(confidence), median(total), status.c_str(), support.c_str());
     std::fflush(stdout);
+    if (answers.is_open()) answers << answer << '\n' << std::flush;
   }
   std::printf("\nmedians of %d runs, seconds\n", runs);
   return 0;

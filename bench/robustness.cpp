@@ -161,6 +161,7 @@ struct Run {
   double max_angle = 0;  // largest sine of the G-angle between a column of C and of the answer (scale-free fit)
   double max_deviation = 0;  // largest |C_ij − M̄_ij|: how far the worst coordinate is from rounding to the answer
   int uninformative = 0;
+  std::string answer;  // the homology map M, row by row ("1 0 0 1"), to compare runs of two builds
   bool covered = true;  // every class's potential sampled at better than half-turn spacing (every_class_sampled)
   std::string error;
 };
@@ -289,6 +290,9 @@ int main(int argc, char** argv) {
           run.max_angle = std::max(run.max_angle, std::sqrt(std::max(0.0, 1 - cos2)));
           run.max_deviation = std::max(run.max_deviation, (c - m).cwiseAbs().maxCoeff());
         }
+        for (Index i = 0; i < r.matching.homology_map.rows(); ++i)
+          for (Index j = 0; j < r.matching.homology_map.cols(); ++j)
+            run.answer.append(run.answer.empty() ? "" : " ").append(std::to_string(r.matching.homology_map(i, j)));
         run.smoothness = r.map_stats.smoothness;
         run.inlier_share = r.map_stats.inlier_share;
         run.uninformative = int(r.matching.uninformative_columns.size());
@@ -363,12 +367,12 @@ int main(int argc, char** argv) {
   if (!args.csv.empty()) {
     std::ofstream out(args.csv);
     out << "pair,kind,level,seed,correct,determined,ratio,margin,evidence,spread,min_agreement,max_fit,uninformative,smoothness,"
-           "inlier_share,covered,max_angle,max_deviation,seconds,error\n";
+           "inlier_share,covered,max_angle,max_deviation,seconds,error,answer\n";
     for (const Run& r : runs)
       out << '"' << pairs[r.pair].name << "\"," << kind_name(r.kind) << ','
           << levels(r.kind, args.quick)[r.level] << ',' << r.seed << ',' << r.correct << ',' << r.determined << ','
           << r.ratio << ',' << r.margin << ',' << r.evidence << ',' << r.spread << ',' << r.min_agreement << ',' << r.max_fit << ',' << r.uninformative << ','
-          << r.smoothness << ',' << r.inlier_share << ',' << r.covered << ',' << r.max_angle << ',' << r.max_deviation << ',' << r.seconds << ",\"" << r.error << "\"\n";
+          << r.smoothness << ',' << r.inlier_share << ',' << r.covered << ',' << r.max_angle << ',' << r.max_deviation << ',' << r.seconds << ",\"" << r.error << "\"," << r.answer << '\n';
   }
   return 0;
 }
