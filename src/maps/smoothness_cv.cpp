@@ -48,7 +48,7 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
     if (agreement[size_t(g)].size()) return;
     Eigen::VectorXd a = Eigen::VectorXd::Zero(n);
     for (int f = 0; f < kFolds; ++f) {
-      fold_fits[size_t(g)].push_back(fits.fit(train[size_t(f)], kSmoothnessGrid[g], data));
+      fold_fits[size_t(g)].push_back(fits.refit(train[size_t(f)], weights, kSmoothnessGrid[g], data));
       const Eigen::MatrixXcd predicted = P_b * fold_fits[size_t(g)].back();
       for (Index i = 0; i < n; ++i) {
         if (fold_of(i) != f) continue;

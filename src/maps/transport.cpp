@@ -178,7 +178,7 @@ class CorrespondenceMap final : public InputMap {
       const Eigen::MatrixXcd data = P_a_ * fields_on_a;
       folds_ = {fields_on_a, {}};
       for (const Eigen::VectorXd& c : fold_weights(weights_))
-        folds_.fits.push_back(fits_->fit(c, chosen_smoothness_, data));
+        folds_.fits.push_back(fits_->refit(c, weights_, chosen_smoothness_, data));
     }
     std::vector<Eigen::MatrixXcd> out = folds_.fits;
     for (Eigen::MatrixXcd& z : out) zero_near_zero(z, options_.near_zero_modulus);

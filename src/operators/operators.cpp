@@ -17,6 +17,8 @@ namespace {
 
 // Matrix size from which the solver orders with METIS nested dissection instead of AMD (see the constructor).
 constexpr Index kNestedDissectionThreshold = 100000;
+// With many numeric factorizations of one pattern, METIS's slower analysis pays off earlier.
+constexpr Index kNestedDissectionThresholdReused = 20000;
 
 // Surface guarantees every angle in [1e-5, π − 1e-5] (homap/limits.h), so |cot| <= 1e5 and sine > 0.
 double cotangent(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.dot(b) / a.cross(b).norm(); }
@@ -115,7 +117,7 @@ struct PositiveDefiniteSolver::Impl {
   Index n = 0;
 };
 
-PositiveDefiniteSolver::PositiveDefiniteSolver(const SparseMatrix& A) : impl_(std::make_unique<Impl>()) {
+PositiveDefiniteSolver::PositiveDefiniteSolver(const SparseMatrix& A, Reuse reuse) : impl_(std::make_unique<Impl>()) {
   use_single_threaded_blas();
   if (A.rows() != A.cols())
     throw NumericalError("PositiveDefiniteSolver: matrix is " + std::to_string(A.rows()) + " x " +
@@ -128,8 +130,20 @@ PositiveDefiniteSolver::PositiveDefiniteSolver(const SparseMatrix& A) : impl_(st
   // cheapest to compute and good enough for small meshes; on large meshes nested dissection (METIS) gives 2-3x
   // less fill and flops, which outweighs its slower analysis.
   common.nmethods = 1;
-  common.method[0].ordering = impl_->n < kNestedDissectionThreshold ? CHOLMOD_AMD : CHOLMOD_METIS;
+  const Index nested_dissection_from = reuse == Reuse::Many ? kNestedDissectionThresholdReused : kNestedDissectionThreshold;
+  common.method[0].ordering = impl_->n < nested_dissection_from ? CHOLMOD_AMD : CHOLMOD_METIS;
   common.postorder = 1;
+  if (reuse == Reuse::Many) {
+    // Larger relaxed supernodes than CHOLMOD's defaults (nrelax 4/16/48, zrelax 0.8/0.1/0.05): more explicit zeros
+    // in the factor, but larger dense blocks for BLAS-3; faster on the point-map fits' bi-Laplacian systems
+    // (measured in docs/transport.md, "Cost").
+    common.nrelax[0] = 32;
+    common.nrelax[1] = 96;
+    common.nrelax[2] = 192;
+    common.zrelax[0] = 0.9;
+    common.zrelax[1] = 0.4;
+    common.zrelax[2] = 0.2;
+  }
   impl_->llt.analyzePattern(A);  // reads the lower triangle only
   if (common.status < CHOLMOD_OK && common.method[0].ordering != CHOLMOD_AMD) {  // e.g. CHOLMOD built without METIS
     common.method[0].ordering = CHOLMOD_AMD;

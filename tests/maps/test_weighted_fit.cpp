@@ -1,0 +1,121 @@
+// WeightedFit (the point-map fits): the assembled systems and the conjugate-gradient refits of cross-validation
+// folds against direct solves of the same least-squares problems.
+#include <gtest/gtest.h>
+
+#include <Eigen/SparseCholesky>
+#include <random>
+
+#include "maps/transport.h"
+#include "maps/weighted_fit.h"
+#include "test_meshes.h"
+
+using namespace homap;
+using maps_detail::WeightedFit;
+
+namespace {
+
+// Evaluation matrix of `samples` random points in random faces of s (barycentric rows), some on edges/vertices.
+SparseMatrix random_evaluation(const Surface& s, int samples, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < samples; ++i) {
+    const Index f = Index(rng() % unsigned(s.num_faces()));
+    double u = u01(rng), v = u01(rng);
+    if (u + v > 1) u = 1 - u, v = 1 - v;
+    if (i % 7 == 0) v = 0;          // on an edge: two nonzeros
+    if (i % 11 == 0) u = v = 0;     // on a vertex: one nonzero
+    const double w[3] = {1 - u - v, u, v};
+    for (int k = 0; k < 3; ++k)
+      if (w[k] != 0) t.emplace_back(i, s.F()(f, k), w[k]);
+  }
+  SparseMatrix P(samples, s.num_vertices());
+  P.setFromTriplets(t.begin(), t.end());
+  return P;
+}
+
+Eigen::MatrixXcd random_values(Index rows, Index cols, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  Eigen::MatrixXcd d(rows, cols);
+  for (Index i = 0; i < d.size(); ++i) d.data()[i] = {g(rng), g(rng)};
+  return d;
+}
+
+// The minimizer of Σ c_i |(P z)_i − d_i|² + w zᴴ S z by the normal equations and Eigen's own LDLᵀ.
+Eigen::MatrixXcd reference_fit(const SparseMatrix& P, const SparseMatrix& S, const Eigen::VectorXd& c, double w,
+                               const Eigen::MatrixXcd& d) {
+  const SparseMatrix K = w * S + SparseMatrix(SparseMatrix(P.transpose()) * c.asDiagonal() * P);
+  const Eigen::SimplicialLDLT<SparseMatrix> ldlt(K);
+  EXPECT_EQ(ldlt.info(), Eigen::Success);
+  const Eigen::MatrixXcd rhs = SparseMatrix(P.transpose()) * (c.asDiagonal() * d);
+  Eigen::MatrixXcd z(rhs.rows(), rhs.cols());
+  z.real() = ldlt.solve(Eigen::MatrixXd(rhs.real()));
+  z.imag() = ldlt.solve(Eigen::MatrixXd(rhs.imag()));
+  return z;
+}
+
+double relative_difference(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b) {
+  return (a - b).norm() / std::max(1e-300, b.norm());
+}
+
+}  // namespace
+
+TEST(WeightedFit, FitsEqualTheNormalEquationsForAnyWeightsAndSmoothness) {
+  const Surface s = test::grid_torus(16, 8);
+  const SparseMatrix S = maps_detail::smoothness_term(s, 1.0);
+  const SparseMatrix P = random_evaluation(s, 300, 1);
+  const WeightedFit fits(P, S);
+  const Eigen::MatrixXcd d = random_values(P.rows(), 3, 2);
+  Eigen::VectorXd c = Eigen::VectorXd::LinSpaced(P.rows(), 0.001, 1.0);
+  for (double w : {1e-3, 1.0, 1e3}) {
+    EXPECT_LT(relative_difference(fits.fit(c, w, d), reference_fit(P, S, c, w, d)), 1e-9) << "w = " << w;
+    c.reverseInPlace();  // a new factorization of the same pattern with other weights
+    EXPECT_LT(relative_difference(fits.fit(c, w, d), reference_fit(P, S, c, w, d)), 1e-9) << "w = " << w;
+  }
+  EXPECT_EQ(fits.counters().factorizations, 6);
+}
+
+TEST(WeightedFit, RefitsOfSparseFoldsEqualTheirFactorizedFits) {
+  const Surface s = test::grid_torus(16, 8);
+  const SparseMatrix S = maps_detail::smoothness_term(s, 1.0);
+  for (int samples : {4, 12, 30}) {
+    const SparseMatrix P = random_evaluation(s, samples, unsigned(samples));
+    const Eigen::MatrixXcd d = random_values(P.rows(), 2, 3);
+    Eigen::VectorXd base = Eigen::VectorXd::Ones(P.rows());
+    base[0] = 0.25;  // consensus-like weights, not all equal
+    for (double w : {1e-3, 1e-1, 10.0}) {
+      const WeightedFit fits(P, S);
+      int folds_refitted = 0;
+      for (const Eigen::VectorXd& c : maps_detail::fold_weights(base)) {
+        const Index changed = Index((c.array() != base.array()).count());
+        const Eigen::MatrixXcd expected = reference_fit(P, S, c, w, d);
+        const int before = fits.counters().factorizations;
+        EXPECT_LT(relative_difference(fits.refit(c, base, w, d), expected), 1e-9)
+            << samples << " samples, w = " << w << ", " << changed << " changed";
+        folds_refitted += changed <= WeightedFit::kMaxRefitChanges;
+        // A sparse fold reuses base's factorization; a denser one is factorized.
+        if (changed > WeightedFit::kMaxRefitChanges) {
+          EXPECT_EQ(fits.counters().factorizations, before + 1);
+        }
+      }
+      if (samples <= 12) {
+        EXPECT_EQ(folds_refitted, 3);
+        EXPECT_EQ(fits.counters().factorizations, 1) << "only base's system, w = " << w;
+        EXPECT_GT(fits.counters().iterations, 0);
+      }
+      EXPECT_EQ(fits.counters().fallbacks, 0) << samples << " samples, w = " << w;
+    }
+  }
+}
+
+TEST(WeightedFit, AFoldWithoutChangesIsBasesFit) {
+  const Surface s = test::grid_torus(12, 6);
+  const SparseMatrix S = maps_detail::smoothness_term(s, 1.0);
+  const SparseMatrix P = random_evaluation(s, 10, 5);
+  const WeightedFit fits(P, S);
+  const Eigen::VectorXd base = Eigen::VectorXd::Ones(P.rows());
+  const Eigen::MatrixXcd d = random_values(P.rows(), 1, 6);
+  EXPECT_LT(relative_difference(fits.refit(base, base, 0.1, d), fits.fit(base, 0.1, d)), 1e-12);
+  EXPECT_EQ(fits.counters().factorizations, 1);
+}
