@@ -5,6 +5,7 @@
 // column) to FILE, to compare the answers of two builds.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +25,13 @@ using namespace homap;
 namespace {
 
 using bench::median;
+
+// CPU seconds of the whole process (every thread): fairer than wall time on a loaded machine.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 }  // namespace
 
@@ -56,15 +64,16 @@ int main(int argc, char** argv) {
   const std::vector<bench::ReferencePair> pairs = bench::reference_pairs(transport);
   std::ofstream answers;
   if (!answers_file.empty()) answers.open(answers_file);
-  std::printf("| pair | g | V_A | V_B | load | basis | harmonic | map+transport | solve | confidence | total | status | "
-              "support |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| pair | g | V_A | V_B | load | basis | harmonic | map+transport | solve | confidence | total | CPU | status "
+              "| support |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const bench::ReferencePair& p : pairs) {
-    std::vector<double> load, basis, harmonic, transport, solve, confidence, total;
+    std::vector<double> load, basis, harmonic, transport, solve, confidence, total, cpu;
     std::string status, support, answer;
     Index va = 0, vb = 0;
     int genus = 0;
     for (int run = 0; run < runs; ++run) {
+      const double cpu0 = process_cpu_seconds();
       const auto t0 = std::chrono::steady_clock::now();
       const Surface a = read_surface(dir + "/" + p.a);
       const Surface b = read_surface(dir + "/" + p.b);
@@ -81,6 +90,7 @@ int main(int argc, char** argv) {
       solve.push_back(r.timings.solve);
       confidence.push_back(r.timings.confidence);
       total.push_back(std::chrono::duration<double>(t3 - t0).count());
+      cpu.push_back(process_cpu_seconds() - cpu0);
       status = to_string(r.matching.status);
       support = paper ? "-" : to_string(r.confidence.support);
       va = a.num_vertices(), vb = b.num_vertices(), genus = r.genus;
@@ -96,9 +106,9 @@ int main(int argc, char** argv) {
         answer += buf;
       }
     }
-    std::printf("| %s | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.4f | %.3f | %.3f | %s | %s |\n", p.name.c_str(),
+    std::printf("| %s | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.4f | %.3f | %.3f | %.3f | %s | %s |\n", p.name.c_str(),
                 genus, va, vb, median(load), median(basis), median(harmonic), median(transport), median(solve),
-                median(confidence), median(total), status.c_str(), support.c_str());
+                median(confidence), median(total), median(cpu), status.c_str(), support.c_str());
     std::fflush(stdout);
     if (answers.is_open()) answers << answer << '\n' << std::flush;
   }

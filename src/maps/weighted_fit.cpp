@@ -83,14 +83,12 @@ Eigen::MatrixXcd WeightedFit::fit(const Eigen::VectorXd& c, double w, const Eige
 
 Eigen::MatrixXcd WeightedFit::refit(const Eigen::VectorXd& c, const Eigen::VectorXd& base, double w,
                                     const Eigen::MatrixXcd& d) const {
+  if (c.size() != base.size()) return fit(c, w, d);
   const Index changed = Index((c.array() != base.array()).count());
-  // A numeric factorization costs about as much as a dozen solves with it (docs/transport.md, "Cost"): with more
-  // changed samples than that, conjugate gradients are no cheaper.
-  if (changed > kMaxRefitChanges || c.size() != base.size()) return fit(c, w, d);
+  if (!refits_iteratively(changed, Index(d.cols()))) return fit(c, w, d);
   // Block conjugate gradients: one recurrence per real column, one preconditioner solve for all of them per
   // iteration. K(c) = K(base) − P_bᵀ diag(base − c) P_b, so the preconditioned matrix is the identity plus a
-  // change of rank ≤ `changed`: at most changed + 1 iterations in exact arithmetic; kMaxRefitChanges more allow
-  // for rounding.
+  // change of rank ≤ `changed`: at most changed + 1 iterations in exact arithmetic, twice that for rounding.
   const Eigen::MatrixXd b = fit_real_columns(P_bt_ * (c.asDiagonal() * d));
   Eigen::MatrixXd x = fit_real_columns(fit(base, w, d));
   Eigen::MatrixXd r = b - apply(c, w, x);
@@ -99,7 +97,7 @@ Eigen::MatrixXcd WeightedFit::refit(const Eigen::VectorXd& c, const Eigen::Vecto
   Eigen::MatrixXd z = solver_->solve(r), p = z;
   Eigen::ArrayXd rz = r.cwiseProduct(z).colwise().sum().transpose().array();
   for (int iteration = 0; !converged(); ++iteration) {
-    if (iteration > changed + kMaxRefitChanges) {
+    if (iteration > 2 * (changed + 1) + 2) {
       ++counters_.fallbacks;
       return fit(c, w, d);
     }

@@ -25,17 +25,21 @@ class WeightedFit {
   /// Unnormalized fields on B (|V_B| x d.cols()). The system must be positive definite (some c_i > 0).
   Eigen::MatrixXcd fit(const Eigen::VectorXd& c, double w, const Eigen::MatrixXcd& d) const;
   /// The same fit, for weights c that differ from `base` (also positive definite) in few samples (a
-  /// cross-validation fold of a sparse map): with at most kMaxRefitChanges changed samples the system of c is a
-  /// low-rank change of that of base, and conjugate gradients preconditioned by base's factorization at w,
-  /// started from base's fit, converge in about as many iterations as samples changed, each much cheaper than a
-  /// factorization. Converged to a relative residual of kRefitTolerance per column, else (and with more changed
-  /// samples) factorized like fit().
+  /// cross-validation fold of a sparse map): the system of c is then a low-rank change of that of base, and
+  /// conjugate gradients preconditioned by base's factorization at w, started from base's fit, converge in
+  /// about as many iterations as samples changed. Used when refits_iteratively(changed samples, d.cols()), to a
+  /// relative residual of kRefitTolerance per column; otherwise, or when the iterations do not converge in
+  /// 2 (changed + 1) + 2, factorized like fit().
   Eigen::MatrixXcd refit(const Eigen::VectorXd& c, const Eigen::VectorXd& base, double w,
                          const Eigen::MatrixXcd& d) const;
+  /// Whether the expected iterations cost less than a factorization: (changed + 2) solves of 2 · fields real
+  /// columns within kRefitSolveBudget single-column solves (a numeric factorization of these systems costs
+  /// about 70–120 of them; docs/transport.md, "Cost").
+  static bool refits_iteratively(Index changed, Index fields) { return (changed + 2) * 2 * fields <= kRefitSolveBudget; }
   const SparseMatrix& evaluation() const { return P_b_; }
   const FitCounters& counters() const { return counters_; }
 
-  static constexpr int kMaxRefitChanges = 12;
+  static constexpr Index kRefitSolveBudget = 64;
   static constexpr double kRefitTolerance = 1e-12;
 
  private:

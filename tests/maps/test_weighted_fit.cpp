@@ -79,7 +79,7 @@ TEST(WeightedFit, FitsEqualTheNormalEquationsForAnyWeightsAndSmoothness) {
 TEST(WeightedFit, RefitsOfSparseFoldsEqualTheirFactorizedFits) {
   const Surface s = test::grid_torus(16, 8);
   const SparseMatrix S = maps_detail::smoothness_term(s, 1.0);
-  for (int samples : {4, 12, 30}) {
+  for (int samples : {4, 12, 120}) {
     const SparseMatrix P = random_evaluation(s, samples, unsigned(samples));
     const Eigen::MatrixXcd d = random_values(P.rows(), 2, 3);
     Eigen::VectorXd base = Eigen::VectorXd::Ones(P.rows());
@@ -93,9 +93,10 @@ TEST(WeightedFit, RefitsOfSparseFoldsEqualTheirFactorizedFits) {
         const int before = fits.counters().factorizations;
         EXPECT_LT(relative_difference(fits.refit(c, base, w, d), expected), 1e-9)
             << samples << " samples, w = " << w << ", " << changed << " changed";
-        folds_refitted += changed <= WeightedFit::kMaxRefitChanges;
+        const bool iterative = WeightedFit::refits_iteratively(changed, Index(d.cols()));
+        folds_refitted += iterative;
         // A sparse fold reuses base's factorization; a denser one is factorized.
-        if (changed > WeightedFit::kMaxRefitChanges) {
+        if (!iterative) {
           EXPECT_EQ(fits.counters().factorizations, before + 1);
         }
       }
