@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,8 @@
 #include "homap/homology.h"
 #include "homap/io.h"
 #include "homap/maps.h"
+#include "maps/transport.h"
+#include "operators/refactorizing_solver.h"
 
 namespace {
 using namespace homap;
@@ -110,6 +113,30 @@ void DenseTransport(benchmark::State& state) {
   state.counters["fields"] = double(f->z.cols());
 }
 
+// One numeric factorization of the dense map's fit system P_bᵀP_b + L M̃⁻¹ L (what cross-validation repeats per
+// fold and weight), with the solver's settings for one factorization (arg 0) or for many (arg 1:
+// operators_detail::refactorizing_solver). "analysis_s": the constructor (symbolic analysis + first factorization).
+template <const Fixture* (*get)()>
+void FitRefactorization(benchmark::State& state) {
+  const Fixture* f = require<get>(state);
+  if (!f) return;
+  std::vector<Eigen::Triplet<double>> t;
+  for (size_t i = 0; i < f->projection.size(); ++i) {
+    const SurfacePoint& p = f->projection[i];
+    const double w[3] = {1 - p.u - p.v, p.u, p.v};
+    for (int k = 0; k < 3; ++k) t.emplace_back(Index(i), f->b->F()(p.face, k), w[k]);
+  }
+  SparseMatrix P(Index(f->projection.size()), f->b->num_vertices());
+  P.setFromTriplets(t.begin(), t.end());
+  const SparseMatrix K = maps_detail::smoothness_term(*f->b, 1.0) + SparseMatrix(SparseMatrix(P.transpose()) * P);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::unique_ptr<PositiveDefiniteSolver> solver =
+      state.range(0) ? operators_detail::refactorizing_solver(K) : std::make_unique<PositiveDefiniteSolver>(K);
+  state.counters["analysis_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (auto _ : state) solver->refactorize(K);
+  state.counters["unknowns"] = double(K.rows());
+}
+
 // Read (or build) + construct + transport, per kind.
 template <const Fixture* (*get)()>
 void EndToEnd(benchmark::State& state) {
@@ -167,6 +194,7 @@ void KomainuFunctionalMapTransport50(benchmark::State& state) {
 BENCHMARK(Projection<komainu>)->Name("Komainu/Projection")->Unit(benchmark::kMillisecond);
 BENCHMARK(DenseMapFactorization<komainu>)->Name("Komainu/DenseMapFactorization")->Unit(benchmark::kMillisecond);
 BENCHMARK(DenseTransport<komainu>)->Name("Komainu/DenseTransport")->Unit(benchmark::kMillisecond);
+BENCHMARK(FitRefactorization<komainu>)->Name("Komainu/FitRefactorization")->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 BENCHMARK(EndToEnd<komainu>)->Name("Komainu/EndToEnd")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(KomainuEigenbasis50)->Name("Komainu/Eigenbasis50")->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(KomainuFunctionalMapTransport50)->Name("Komainu/FunctionalMapTransport50")->Unit(benchmark::kMillisecond);

@@ -28,10 +28,7 @@ Eigen::VectorXd lumped_mass(const Surface& s);
 /// runs out of memory.
 class PositiveDefiniteSolver {
  public:
-  /// How often the pattern will be factorized numerically. Many: a costlier analysis for cheaper numeric
-  /// factorizations (METIS from 20k unknowns, larger relaxed supernodes), worth it from a few refactorizations on.
-  enum class Reuse { Once, Many };
-  explicit PositiveDefiniteSolver(const SparseMatrix& A, Reuse reuse = Reuse::Once);
+  explicit PositiveDefiniteSolver(const SparseMatrix& A);
   ~PositiveDefiniteSolver();
   PositiveDefiniteSolver(const PositiveDefiniteSolver&) = delete;
   PositiveDefiniteSolver& operator=(const PositiveDefiniteSolver&) = delete;

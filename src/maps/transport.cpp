@@ -149,7 +149,9 @@ class CorrespondenceMap final : public InputMap {
       weights_ = Eigen::Map<const Eigen::VectorXd>(c.weights.data(), Index(c.weights.size()));
       stats_.inlier_share = c.inlier_share;
     }
-    fits_ = std::make_unique<WeightedFit>(evaluation_matrix(b, pairs.on_b, "B"), smoothness_term(b, 1.0));
+    fits_ = std::make_unique<WeightedFit>(
+        evaluation_matrix(b, pairs.on_b, "B"), smoothness_term(b, 1.0),
+        /*many_systems=*/options.automatic_smoothness);
     stats_.smoothness = options.smoothness_weight;
     chosen_smoothness_ = options.smoothness_weight;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "maps/transport.h"
+#include "operators/refactorizing_solver.h"
 
 namespace homap::maps_detail {
 namespace {
@@ -32,8 +33,8 @@ Index fit_entry_position(const SparseMatrix& m, Index row, Index col) {
 
 }  // namespace
 
-WeightedFit::WeightedFit(SparseMatrix P_b, SparseMatrix unit_smoothness)
-    : P_b_(std::move(P_b)), P_bt_(P_b_.transpose()), S_(std::move(unit_smoothness)) {
+WeightedFit::WeightedFit(SparseMatrix P_b, SparseMatrix unit_smoothness, bool many_systems)
+    : P_b_(std::move(P_b)), P_bt_(P_b_.transpose()), S_(std::move(unit_smoothness)), many_systems_(many_systems) {
   S_.makeCompressed();
   P_bt_.makeCompressed();
   for (Index i = 0; i < Index(P_bt_.cols()); ++i)
@@ -66,7 +67,7 @@ void WeightedFit::factor(const Eigen::VectorXd& c, double w) const {
   if (solver_)
     solver_->refactorize(K);
   else
-    solver_ = std::make_unique<PositiveDefiniteSolver>(K, PositiveDefiniteSolver::Reuse::Many);
+    solver_ = many_systems_ ? operators_detail::refactorizing_solver(K) : std::make_unique<PositiveDefiniteSolver>(K);
   factored_c_ = c;
   factored_w_ = w;
   ++counters_.factorizations;

@@ -21,7 +21,9 @@ struct FitCounters {
 /// concurrent use.
 class WeightedFit {
  public:
-  WeightedFit(SparseMatrix P_b, SparseMatrix unit_smoothness);
+  /// `many_systems`: several systems will be factorized (cross-validation), so a costlier symbolic analysis
+  /// that makes each numeric factorization cheaper pays off (operators_detail::refactorizing_solver).
+  WeightedFit(SparseMatrix P_b, SparseMatrix unit_smoothness, bool many_systems = true);
   /// Unnormalized fields on B (|V_B| x d.cols()). The system must be positive definite (some c_i > 0).
   Eigen::MatrixXcd fit(const Eigen::VectorXd& c, double w, const Eigen::MatrixXcd& d) const;
   /// The same fit, for weights c that differ from `base` (also positive definite) in few samples (a
@@ -52,6 +54,7 @@ class WeightedFit {
   // over the sample's nonzeros), so a system is assembled by a scatter into w S's values; empty when some entry
   // is outside S's pattern (then the sparse product is used).
   std::vector<Index> scatter_;
+  bool many_systems_;
   mutable std::unique_ptr<PositiveDefiniteSolver> solver_;
   mutable Eigen::VectorXd factored_c_;
   mutable double factored_w_ = 0;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "homap/error.h"
+#include "operators/refactorizing_solver.h"
 
 namespace homap {
 namespace {
@@ -117,7 +118,26 @@ struct PositiveDefiniteSolver::Impl {
   Index n = 0;
 };
 
-PositiveDefiniteSolver::PositiveDefiniteSolver(const SparseMatrix& A, Reuse reuse) : impl_(std::make_unique<Impl>()) {
+namespace {
+// Set by operators_detail::refactorizing_solver around the constructor: a tuning that is not part of the public
+// constructor (changing homap/operators.h would rebuild every stage).
+thread_local bool constructing_for_refactorization = false;
+}  // namespace
+
+std::unique_ptr<PositiveDefiniteSolver> operators_detail::refactorizing_solver(const SparseMatrix& A) {
+  constructing_for_refactorization = true;
+  try {
+    auto solver = std::make_unique<PositiveDefiniteSolver>(A);
+    constructing_for_refactorization = false;
+    return solver;
+  } catch (...) {
+    constructing_for_refactorization = false;
+    throw;
+  }
+}
+
+PositiveDefiniteSolver::PositiveDefiniteSolver(const SparseMatrix& A) : impl_(std::make_unique<Impl>()) {
+  const bool many = constructing_for_refactorization;
   use_single_threaded_blas();
   if (A.rows() != A.cols())
     throw NumericalError("PositiveDefiniteSolver: matrix is " + std::to_string(A.rows()) + " x " +
@@ -130,10 +150,10 @@ PositiveDefiniteSolver::PositiveDefiniteSolver(const SparseMatrix& A, Reuse reus
   // cheapest to compute and good enough for small meshes; on large meshes nested dissection (METIS) gives 2-3x
   // less fill and flops, which outweighs its slower analysis.
   common.nmethods = 1;
-  const Index nested_dissection_from = reuse == Reuse::Many ? kNestedDissectionThresholdReused : kNestedDissectionThreshold;
+  const Index nested_dissection_from = many ? kNestedDissectionThresholdReused : kNestedDissectionThreshold;
   common.method[0].ordering = impl_->n < nested_dissection_from ? CHOLMOD_AMD : CHOLMOD_METIS;
   common.postorder = 1;
-  if (reuse == Reuse::Many) {
+  if (many) {
     // Larger relaxed supernodes than CHOLMOD's defaults (nrelax 4/16/48, zrelax 0.8/0.1/0.05): more explicit zeros
     // in the factor, but larger dense blocks for BLAS-3; faster on the point-map fits' bi-Laplacian systems
     // (measured in docs/transport.md, "Cost").
