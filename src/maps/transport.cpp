@@ -149,7 +149,9 @@ class CorrespondenceMap final : public InputMap {
       weights_ = Eigen::Map<const Eigen::VectorXd>(c.weights.data(), Index(c.weights.size()));
       stats_.inlier_share = c.inlier_share;
     }
-    fits_ = std::make_unique<WeightedFit>(evaluation_matrix(b, pairs.on_b, "B"), smoothness_term(b, 1.0));
+    fits_ = std::make_unique<WeightedFit>(
+        evaluation_matrix(b, pairs.on_b, "B"), smoothness_term(b, 1.0),
+        /*many_systems=*/options.automatic_smoothness);
     stats_.smoothness = options.smoothness_weight;
     chosen_smoothness_ = options.smoothness_weight;
   }
@@ -178,7 +180,7 @@ class CorrespondenceMap final : public InputMap {
       const Eigen::MatrixXcd data = P_a_ * fields_on_a;
       folds_ = {fields_on_a, {}};
       for (const Eigen::VectorXd& c : fold_weights(weights_))
-        folds_.fits.push_back(fits_->fit(c, chosen_smoothness_, data));
+        folds_.fits.push_back(fits_->refit(c, weights_, chosen_smoothness_, data));
     }
     std::vector<Eigen::MatrixXcd> out = folds_.fits;
     for (Eigen::MatrixXcd& z : out) zero_near_zero(z, options_.near_zero_modulus);

@@ -2,10 +2,18 @@
 // The weighted least-squares fits behind point-map transport (private to the maps stage).
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 
 #include "homap/operators.h"
 
 namespace homap::maps_detail {
+
+/// Work done by a WeightedFit (for tests and benchmarks).
+struct FitCounters {
+  int factorizations = 0;  ///< numeric factorizations (the first one includes the symbolic analysis)
+  int iterations = 0;      ///< conjugate-gradient iterations of refit(), in all
+  int fallbacks = 0;       ///< refits whose iterations did not converge and that were factorized instead
+};
 
 /// min Σ_i c_i |(P_b z)_i − d_i|² + w zᴴ S z for any non-negative weights c and any w > 0, one column of d per
 /// field. Every such system has the sparsity pattern of S (it contains the face-neighbour pattern of P_bᵀ P_b),
@@ -13,16 +21,44 @@ namespace homap::maps_detail {
 /// concurrent use.
 class WeightedFit {
  public:
-  WeightedFit(SparseMatrix P_b, SparseMatrix unit_smoothness);
+  /// `many_systems`: several systems will be factorized (cross-validation), so a costlier symbolic analysis
+  /// that makes each numeric factorization cheaper pays off (operators_detail::refactorizing_solver).
+  WeightedFit(SparseMatrix P_b, SparseMatrix unit_smoothness, bool many_systems = true);
   /// Unnormalized fields on B (|V_B| x d.cols()). The system must be positive definite (some c_i > 0).
   Eigen::MatrixXcd fit(const Eigen::VectorXd& c, double w, const Eigen::MatrixXcd& d) const;
+  /// The same fit, for weights c that differ from `base` (also positive definite) in few samples (a
+  /// cross-validation fold of a sparse map): the system of c is then a low-rank change of that of base, and
+  /// conjugate gradients preconditioned by base's factorization at w, started from base's fit, converge in
+  /// about as many iterations as samples changed. Used when refits_iteratively(changed samples, d.cols()), to a
+  /// relative residual of kRefitTolerance per column; otherwise, or when the iterations do not converge in
+  /// 2 (changed + 1) + 2, factorized like fit().
+  Eigen::MatrixXcd refit(const Eigen::VectorXd& c, const Eigen::VectorXd& base, double w,
+                         const Eigen::MatrixXcd& d) const;
+  /// Whether the expected iterations cost less than a factorization: (changed + 2) solves of 2 · fields real
+  /// columns within kRefitSolveBudget single-column solves (a numeric factorization of these systems costs
+  /// about 70–120 of them; docs/transport.md, "Cost").
+  static bool refits_iteratively(Index changed, Index fields) { return (changed + 2) * 2 * fields <= kRefitSolveBudget; }
   const SparseMatrix& evaluation() const { return P_b_; }
+  const FitCounters& counters() const { return counters_; }
+
+  static constexpr Index kRefitSolveBudget = 64;
+  static constexpr double kRefitTolerance = 1e-12;
 
  private:
+  void factor(const Eigen::VectorXd& c, double w) const;
+  // (w S + P_bᵀ diag(c) P_b) x for real columns x, without assembling the matrix.
+  Eigen::MatrixXd apply(const Eigen::VectorXd& c, double w, const Eigen::MatrixXd& x) const;
+
   SparseMatrix P_b_, P_bt_, S_;
+  // For each sample, the positions in S_'s value array of the 3 x 3 entries P_bᵀ diag(c) P_b adds to (row-major
+  // over the sample's nonzeros), so a system is assembled by a scatter into w S's values; empty when some entry
+  // is outside S's pattern (then the sparse product is used).
+  std::vector<Index> scatter_;
+  bool many_systems_;
   mutable std::unique_ptr<PositiveDefiniteSolver> solver_;
   mutable Eigen::VectorXd factored_c_;
   mutable double factored_w_ = 0;
+  mutable FitCounters counters_;
 };
 
 }  // namespace homap::maps_detail
