@@ -16,7 +16,6 @@
 #include "homap/io.h"
 #include "homap/maps.h"
 #include "maps/transport.h"
-#include "operators/refactorizing_solver.h"
 
 namespace {
 using namespace homap;
@@ -115,7 +114,7 @@ void DenseTransport(benchmark::State& state) {
 
 // One numeric factorization of the dense map's fit system P_bᵀP_b + L M̃⁻¹ L (what cross-validation repeats per
 // fold and weight), with the solver's settings for one factorization (arg 0) or for many (arg 1:
-// operators_detail::refactorizing_solver). "analysis_s": the constructor (symbolic analysis + first factorization).
+// PositiveDefiniteSolver::Reuse::Many). "analysis_s": the constructor (symbolic analysis + first factorization).
 template <const Fixture* (*get)()>
 void FitRefactorization(benchmark::State& state) {
   const Fixture* f = require<get>(state);
@@ -131,7 +130,8 @@ void FitRefactorization(benchmark::State& state) {
   const SparseMatrix K = maps_detail::smoothness_term(*f->b, 1.0) + SparseMatrix(SparseMatrix(P.transpose()) * P);
   const auto t0 = std::chrono::steady_clock::now();
   const std::unique_ptr<PositiveDefiniteSolver> solver =
-      state.range(0) ? operators_detail::refactorizing_solver(K) : std::make_unique<PositiveDefiniteSolver>(K);
+      std::make_unique<PositiveDefiniteSolver>(
+          K, state.range(0) ? PositiveDefiniteSolver::Reuse::Many : PositiveDefiniteSolver::Reuse::Once);
   state.counters["analysis_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (auto _ : state) solver->refactorize(K);
   state.counters["unknowns"] = double(K.rows());

@@ -28,7 +28,11 @@ Eigen::VectorXd lumped_mass(const Surface& s);
 /// runs out of memory.
 class PositiveDefiniteSolver {
  public:
-  explicit PositiveDefiniteSolver(const SparseMatrix& A);
+  /// Once: one or a few factorizations. Many: many refactorize() calls of one pattern (the point-map fits'
+  /// cross-validation): a costlier analysis (METIS from 20k unknowns, larger relaxed supernodes) for cheaper
+  /// numeric factorizations (docs/transport.md, "Cost").
+  enum class Reuse { Once, Many };
+  explicit PositiveDefiniteSolver(const SparseMatrix& A, Reuse reuse = Reuse::Once);
   ~PositiveDefiniteSolver();
   PositiveDefiniteSolver(const PositiveDefiniteSolver&) = delete;
   PositiveDefiniteSolver& operator=(const PositiveDefiniteSolver&) = delete;

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "maps/transport.h"
-#include "operators/refactorizing_solver.h"
 
 namespace homap::maps_detail {
 namespace {
@@ -67,7 +66,8 @@ void WeightedFit::factor(const Eigen::VectorXd& c, double w) const {
   if (solver_)
     solver_->refactorize(K);
   else
-    solver_ = many_systems_ ? operators_detail::refactorizing_solver(K) : std::make_unique<PositiveDefiniteSolver>(K);
+    solver_ = std::make_unique<PositiveDefiniteSolver>(
+        K, many_systems_ ? PositiveDefiniteSolver::Reuse::Many : PositiveDefiniteSolver::Reuse::Once);
   factored_c_ = c;
   factored_w_ = w;
   ++counters_.factorizations;

@@ -22,7 +22,7 @@ struct FitCounters {
 class WeightedFit {
  public:
   /// `many_systems`: several systems will be factorized (cross-validation), so a costlier symbolic analysis
-  /// that makes each numeric factorization cheaper pays off (operators_detail::refactorizing_solver).
+  /// that makes each numeric factorization cheaper pays off (PositiveDefiniteSolver::Reuse::Many).
   WeightedFit(SparseMatrix P_b, SparseMatrix unit_smoothness, bool many_systems = true);
   /// Unnormalized fields on B (|V_B| x d.cols()). The system must be positive definite (some c_i > 0).
   Eigen::MatrixXcd fit(const Eigen::VectorXd& c, double w, const Eigen::MatrixXcd& d) const;

@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "homap/error.h"
-#include "operators/refactorizing_solver.h"
 
 namespace homap {
 namespace {
@@ -118,26 +117,8 @@ struct PositiveDefiniteSolver::Impl {
   Index n = 0;
 };
 
-namespace {
-// Set by operators_detail::refactorizing_solver around the constructor: a tuning that is not part of the public
-// constructor (changing homap/operators.h would rebuild every stage).
-thread_local bool constructing_for_refactorization = false;
-}  // namespace
-
-std::unique_ptr<PositiveDefiniteSolver> operators_detail::refactorizing_solver(const SparseMatrix& A) {
-  constructing_for_refactorization = true;
-  try {
-    auto solver = std::make_unique<PositiveDefiniteSolver>(A);
-    constructing_for_refactorization = false;
-    return solver;
-  } catch (...) {
-    constructing_for_refactorization = false;
-    throw;
-  }
-}
-
-PositiveDefiniteSolver::PositiveDefiniteSolver(const SparseMatrix& A) : impl_(std::make_unique<Impl>()) {
-  const bool many = constructing_for_refactorization;
+PositiveDefiniteSolver::PositiveDefiniteSolver(const SparseMatrix& A, Reuse reuse) : impl_(std::make_unique<Impl>()) {
+  const bool many = reuse == Reuse::Many;
   use_single_threaded_blas();
   if (A.rows() != A.cols())
     throw NumericalError("PositiveDefiniteSolver: matrix is " + std::to_string(A.rows()) + " x " +
