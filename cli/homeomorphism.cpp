@@ -1,5 +1,5 @@
 // homap homeomorphism result.json A_MESH B_MESH -o OUT_DIR [--no-homology-constraint] [--root-a V] [--root-b V]
-//                     [--vtpm MAP] [--report OUT.html]
+//                     [--vtpm MAP] [--report OUT.html] [--smooth N] [--pull N]
 // Compatible cut graphs and a bijective map A <-> B with the inferred homology map (docs/homeomorphism.md).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -23,6 +23,7 @@ struct HomeomorphismArgs {
   std::string result, mesh_a, mesh_b, output, vtpm, report;
   Index root_a = -1, root_b = -1;
   bool no_constraint = false;
+  int smooth = 0, pull = 0;
 };
 
 HomologyBasis stored_basis(const Surface& s, const std::vector<std::vector<Index>>& loops, const std::string& path,
@@ -79,6 +80,11 @@ int run(const HomeomorphismArgs& args) {
                                  args.result));
   if (args.root_a >= a.num_vertices())
     throw InputError(fmt::format("--root-a {}: {} has {} vertices", args.root_a, args.mesh_a, a.num_vertices()));
+  if (args.smooth < 0)
+    throw InputError(fmt::format("--smooth {}: the number of smoothing iterations must be >= 0", args.smooth));
+  if (args.pull < 0) throw InputError(fmt::format("--pull {}: the number of pull rounds must be >= 0", args.pull));
+  if (args.pull > 0 && args.vtpm.empty())
+    throw InputError("--pull needs --vtpm (the input map whose images B's embedding is pulled toward)");
   if (args.root_b >= b.num_vertices())
     throw InputError(fmt::format("--root-b {}: {} has {} vertices", args.root_b, args.mesh_b, b.num_vertices()));
 
@@ -112,9 +118,13 @@ int run(const HomeomorphismArgs& args) {
   options.cut.homology_constraint = !args.no_constraint;
   options.cut.root_a = args.root_a >= 0 ? args.root_a : default_root(a);
   options.cut.root_b = args.root_b;
+  options.smoothing = args.smooth;
+  std::vector<SurfacePoint> input_map;
+  if (!args.vtpm.empty()) input_map = read_vtpm(args.vtpm, a, b).image;
+  if (args.pull > 0) options.targets = input_map, options.pull_rounds = args.pull;
   if (options.cut.root_b < 0 && !args.vtpm.empty()) {
     // The root's image under the input map: the corner of its image triangle with the largest coordinate.
-    const SurfacePoint p = read_vtpm(args.vtpm, a, b).image[options.cut.root_a];
+    const SurfacePoint p = input_map[options.cut.root_a];
     if (p.face < 0)
       throw InputError(fmt::format("{}: vertex {} (the root on A) has no image; pass --root-b", args.vtpm,
                                    options.cut.root_a));
@@ -145,6 +155,19 @@ int run(const HomeomorphismArgs& args) {
   summary["vertices_added_b"] = h.cut.b.vertices_added();
   summary["min_area_ratio_a"] = h.embedding_a.min_area_ratio;
   summary["min_area_ratio_b"] = h.embedding_b.min_area_ratio;
+  summary["smoothing"] = {{"iterations_a", h.smoothing_a.iterations},
+                          {"iterations_b", h.smoothing_b.iterations},
+                          {"stretch_a_before", h.smoothing_a.stretch_before},
+                          {"stretch_a", h.smoothing_a.stretch_after},
+                          {"stretch_b_before", h.smoothing_b.stretch_before},
+                          {"stretch_b", h.smoothing_b.stretch_after},
+                          {"pull_steps", h.pull.steps},
+                          {"pull_residual_before", h.pull.residual_before},
+                          {"pull_residual", h.pull.residual_after}};
+  if (!input_map.empty()) {
+    const MapDistance d = map_distance(b, h.a_to_b, input_map);
+    summary["distance_to_vtpm"] = {{"mean", d.mean}, {"max", d.max}};
+  }
   summary["seconds"] = {{"cut", h.cut_seconds}, {"embed", h.embed_seconds}, {"locate", h.locate_seconds}};
   write_atomically(out("homeomorphism.json"), [&](std::ostream& o) { o << summary.dump(2) << "\n"; });
   write_cycles_obj(exports[0], h.cut.a.mesh.surface, h.cut.a.loops);
@@ -189,6 +212,10 @@ const Registration homeomorphism_registration{Command{
                      "root vertex on B (default: the root's image under --vtpm, else the closest vertex in space)")
           ->check(CLI::NonNegativeNumber);
       sub.add_option("--vtpm", args->vtpm, "the input map A -> B (.vtpm), to place B's root");
+      sub.add_option("--smooth", args->smooth,
+                     "smooth both disk embeddings: up to N stretch-minimizing Tutte solves (bijective; default 0)");
+      sub.add_option("--pull", args->pull,
+                     "pull B's embedding toward the --vtpm map: N fit + flip-free line-search rounds (default 0)");
       sub.add_option("--report", args->report,
                      "also write an HTML report: cut loops on A and B, a checkerboard on A carried to B");
       return [args] { return run(*args); };

@@ -176,7 +176,8 @@ def _preserving_result(VA, FA, VB, FB, result, what):
     return a, b, basis_a, basis_b, M
 
 
-def homeomorphism(VA, FA, VB, FB, result, root_a=None, root_b=None, homology_constraint=True):
+def homeomorphism(VA, FA, VB, FB, result, root_a=None, root_b=None, homology_constraint=True, smooth=0, pull=0,
+                  targets=None):
     """A bijective map A <-> B with the homology map of ``result`` (as ``homap homeomorphism``,
     docs/homeomorphism.md): compatible cut graphs, both disks embedded on the same 4g-gon, overlaid.
 
@@ -191,6 +192,11 @@ def homeomorphism(VA, FA, VB, FB, result, root_a=None, root_b=None, homology_con
     (2g x 2g, column k = class of loop k), ``rotation``, ``boundary_word``, ``vertices_added``, the disk
     (``disk_vertex``, ``disk_faces``, ``disk_uv``) and ``min_area_ratio``; ``classes_match`` (B's classes are
     M A's); ``seconds`` (cut graphs, embeddings, overlay).
+
+    ``smooth``: up to that many stretch-minimizing Tutte solves for both disks (each bijective; docs/homeomorphism.md
+    "Smoothing"); ``pull`` rounds move B's embedding toward ``targets`` = (face_b (nA,), bary (nA, 3)), the input
+    map A -> B in the ``infer(vtpm=...)`` form (face -1: none), with a flip-free line search. The dict then also has
+    per side ``stretch``, and ``smoothing_iterations`` (A, B), ``pull_steps``, ``pull_residual`` (before, after).
     """
     a, b, basis_a, basis_b, M = _preserving_result(VA, FA, VB, FB, result, "the homeomorphism")
     ra = -1 if root_a is None else _v.integer(root_a, "root_a", 0)
@@ -199,7 +205,17 @@ def homeomorphism(VA, FA, VB, FB, result, root_a=None, root_b=None, homology_con
         raise ValueError(f"root_a: vertex {ra} out of range (A has {a.num_vertices} vertices)")
     if rb >= b.num_vertices:
         raise ValueError(f"root_b: vertex {rb} out of range (B has {b.num_vertices} vertices)")
-    out = _homap.homeomorphism(a, basis_a, b, basis_b, M, ra, rb, bool(homology_constraint))
+    smooth = _v.integer(smooth, "smooth", 0)
+    pull = _v.integer(pull, "pull", 0)
+    if pull > 0 and targets is None:
+        raise ValueError("pull: needs targets (the input map A -> B whose images B's embedding is pulled toward)")
+    points = None
+    if targets is not None:
+        face_b, bary = _pair(targets, "targets")
+        face_b = _v.index_array(face_b, "targets[0] (face_b)", (a.num_vertices,), -1, b.num_faces, "face index of B")
+        uv = _v.barycentric(bary, a.num_vertices, "targets[1] (bary)")
+        points = (face_b.astype(_np.int32), _np.column_stack([1 - uv[:, 0] - uv[:, 1], uv]))
+    out = _homap.homeomorphism(a, basis_a, b, basis_b, M, ra, rb, bool(homology_constraint), smooth, pull, points)
     for side in ("a", "b"):
         d = out[side]
         d["loops"] = [_np.array(loop, dtype=_np.int64) for loop in d["loops"]]

@@ -207,8 +207,15 @@ PYBIND11_MODULE(_homap, m) {
   m.def(
       "homeomorphism",
       [](const Surface& a, const VertexLoops& basis_a, const Surface& b, const VertexLoops& basis_b,
-         const MatrixXi& homology_map, Index root_a, Index root_b, bool constrained) {
+         const MatrixXi& homology_map, Index root_a, Index root_b, bool constrained, int smooth, int pull,
+         const std::optional<std::pair<VectorXi, MatrixX3d>>& targets) {
         HomeomorphismOptions options;
+        options.smoothing = smooth;
+        options.pull_rounds = pull;
+        if (targets)
+          for (Index i = 0; i < targets->first.size(); ++i)
+            options.targets.push_back(
+                SurfacePoint{targets->first[i], targets->second(i, 1), targets->second(i, 2)});
         options.cut.root_a = root_a;
         options.cut.root_b = root_b;
         options.cut.homology_constraint = constrained;
@@ -246,6 +253,7 @@ PYBIND11_MODULE(_homap, m) {
           d["disk_faces"] = disk_faces;
           d["disk_uv"] = e.uv;
           d["min_area_ratio"] = e.min_area_ratio;
+          d["stretch"] = embedding_stretch(s.mesh.surface, e);
           return d;
         };
         py::dict out;
@@ -254,6 +262,9 @@ PYBIND11_MODULE(_homap, m) {
         out["a"] = side(h.cut.a, h.embedding_a);
         out["b"] = side(h.cut.b, h.embedding_b);
         out["classes_match"] = h.cut.classes_match;
+        out["smoothing_iterations"] = py::make_tuple(h.smoothing_a.iterations, h.smoothing_b.iterations);
+        out["pull_steps"] = h.pull.steps;
+        out["pull_residual"] = py::make_tuple(h.pull.residual_before, h.pull.residual_after);
         out["seconds"] = py::make_tuple(h.cut_seconds, h.embed_seconds, h.locate_seconds);
         return out;
       });

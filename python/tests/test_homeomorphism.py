@@ -59,3 +59,29 @@ def test_checker_colors(pair):
         homap.checker_colors(V, V, cells=0)
     with pytest.raises(ValueError, match="not finite"):
         homap.checker_colors(V, [[0, np.nan, 0]])
+
+
+def test_smooth_and_pull(pair):
+    V, F, W, result = pair
+    plain = homap.homeomorphism(V, F, W, F, result)
+    face = np.array([np.flatnonzero((F == v).any(1))[0] for v in range(len(V))], dtype=np.int64)
+    corner = (F[face] == np.arange(len(V))[:, None]).astype(float)
+    targets = (face, corner)  # vertex v of A -> vertex v of B (the deformation's map)
+    h = homap.homeomorphism(V, F, W, F, result, smooth=3)
+    pulled = homap.homeomorphism(V, F, W, F, result, pull=3, targets=targets)
+    for side in ("a", "b"):
+        assert h[side]["stretch"] < plain[side]["stretch"]
+        assert h[side]["min_area_ratio"] > 0
+    assert 0 < h["smoothing_iterations"][0] <= 3
+    assert h["pull_steps"] == [] and plain["smoothing_iterations"] == (0, 0)
+    before, after = pulled["pull_residual"]
+    assert len(pulled["pull_steps"]) > 0 and after < before
+    assert np.array_equal(pulled["a"]["disk_uv"], plain["a"]["disk_uv"]), "the pull moves only B's embedding"
+    again = homap.infer(V, F, W, F, vtpm=pulled["a_to_b"], loops_a=result.basis_a, loops_b=result.basis_b)
+    assert np.array_equal(again.homology_map, result.homology_map)
+    with pytest.raises(ValueError, match="smooth"):
+        homap.homeomorphism(V, F, W, F, result, smooth=-1)
+    with pytest.raises(ValueError, match="pull: needs targets"):
+        homap.homeomorphism(V, F, W, F, result, pull=2)
+    with pytest.raises(ValueError, match="targets"):
+        homap.homeomorphism(V, F, W, F, result, pull=2, targets=(face[:-1], corner[:-1]))

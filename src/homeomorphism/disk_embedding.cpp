@@ -6,9 +6,12 @@
 #include "homap/error.h"
 #include "homap/homeomorphism.h"
 #include "homap/operators.h"
+#include "homeomorphism/embedding_detail.h"
 
 namespace homap {
 namespace {
+
+using homeo_detail::signed_area;
 
 /// Normalized arc length of every vertex along each loop (loop k: vertex i -> t in [0, 1), root at 0).
 std::vector<std::vector<double>> loop_parameters(const Surface& s, const std::vector<std::vector<Index>>& loops) {
@@ -22,11 +25,6 @@ std::vector<std::vector<double>> loop_parameters(const Surface& s, const std::ve
     t.push_back(std::move(cumulative));
   }
   return t;
-}
-
-double signed_area(const Eigen::MatrixX2d& uv, const std::array<Index, 3>& f) {
-  const Eigen::Vector2d a = uv.row(f[0]), b = uv.row(f[1]), c = uv.row(f[2]);
-  return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
 }
 
 }  // namespace
@@ -49,7 +47,6 @@ DiskEmbedding embed_disk(const LoopSystem& system) {
   const int sides = int(system.boundary_word.size());
   const auto t = loop_parameters(s, system.loops);
   e.uv = Eigen::MatrixX2d::Zero(n, 2);
-  std::vector<char> fixed(n, 0);
   auto corner = [&](int j) {
     const double angle = 2 * M_PI * double(j % sides) / sides;
     return Eigen::Vector2d(std::cos(angle), std::sin(angle));
@@ -79,42 +76,10 @@ DiskEmbedding embed_disk(const LoopSystem& system) {
       p = corner(side) + u * (corner(side + 1) - corner(side));
     }
     e.uv.row(c) = p.transpose();
-    fixed[c] = 1;
   }
-  // Interior: uniform Laplacian, L_II x_I = -L_IB x_B.
-  std::vector<Index> unknown(n, -1);
-  Index ni = 0;
-  for (Index c = 0; c < n; ++c)
-    if (!fixed[c]) unknown[c] = ni++;
-  if (ni > 0) {
-    std::vector<Eigen::Triplet<double>> triplets;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(ni, 2);
-    // Each interior disk edge appears in two faces, each boundary edge in one: visit every (face, corner) pair
-    // once and weight 1/2 per face side, so interior edges get weight 1.
-    for (const auto& f : d.faces)
-      for (int k = 0; k < 3; ++k) {
-        const Index i = f[k], j = f[(k + 1) % 3];
-        for (auto [x, y] : {std::pair{i, j}, std::pair{j, i}}) {
-          if (unknown[x] < 0) continue;
-          triplets.emplace_back(unknown[x], unknown[x], 0.5);
-          if (unknown[y] >= 0) triplets.emplace_back(unknown[x], unknown[y], -0.5);
-          else rhs.row(unknown[x]) += 0.5 * e.uv.row(y);
-        }
-      }
-    SparseMatrix L(ni, ni);
-    L.setFromTriplets(triplets.begin(), triplets.end());
-    const PositiveDefiniteSolver solver(L);
-    const Eigen::MatrixXd x = solver.solve(rhs);
-    for (Index c = 0; c < n; ++c)
-      if (unknown[c] >= 0) e.uv.row(c) = x.row(unknown[c]);
-  }
-  const double polygon_area = 0.5 * sides * std::sin(2 * M_PI / sides);
-  e.min_area_ratio = std::numeric_limits<double>::infinity();
-  for (const auto& f : d.faces) {
-    const double area = signed_area(e.uv, f);
-    if (area <= 0) ++e.non_positive;
-    e.min_area_ratio = std::min(e.min_area_ratio, area / polygon_area);
-  }
+  // Interior: uniform weights (1 per interior edge: 1/2 from each of its faces).
+  homeo_detail::InteriorSolver(d).solve(homeo_detail::SideWeights(d.faces.size(), {0.5, 0.5, 0.5}), e.uv);
+  homeo_detail::update_area_statistics(e, sides);
   return e;
 }
 

@@ -43,18 +43,27 @@ std::vector<SurfacePoint> overlay(const LoopSystem& from, const DiskEmbedding& f
 Homeomorphism homeomorphism(const Surface& a, const HomologyBasis& basis_a, const Surface& b,
                             const HomologyBasis& basis_b, const MatrixXi& homology_map,
                             const HomeomorphismOptions& options) {
+  if (options.smoothing < 0)
+    throw InputError(fmt::format("homeomorphism: smoothing {} (the number of iterations must be >= 0)",
+                                 options.smoothing));
+  if (options.pull_rounds < 0)
+    throw InputError(fmt::format("homeomorphism: pull_rounds {} (must be >= 0)", options.pull_rounds));
   auto t0 = std::chrono::steady_clock::now();
   CompatibleCutGraphs cut = compatible_cut_graphs(a, basis_a, b, basis_b, homology_map, options.cut);
   const double cut_seconds = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   DiskEmbedding ea = embed_disk(cut.a), eb = embed_disk(cut.b);
+  SmoothingStats sa = smooth_embedding(cut.a, ea, options.smoothing);
+  SmoothingStats sb = smooth_embedding(cut.b, eb, options.smoothing);
+  PullStats pull;
+  if (!options.targets.empty()) pull = pull_toward_targets(cut.a, ea, cut.b, eb, options.targets, options.pull_rounds);
   verify_embedding(ea, fmt::format("disk embedding of A ({})", a.source()));
   verify_embedding(eb, fmt::format("disk embedding of B ({})", b.source()));
   const double embed_seconds = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   std::vector<SurfacePoint> a_to_b = overlay(cut.a, ea, cut.b, eb, "homeomorphism A -> B");
   std::vector<SurfacePoint> b_to_a = overlay(cut.b, eb, cut.a, ea, "homeomorphism B -> A");
-  Homeomorphism out{std::move(cut), std::move(ea), std::move(eb), std::move(a_to_b), std::move(b_to_a), 0, 0, 0};
+  Homeomorphism out{std::move(cut), std::move(ea), std::move(eb), std::move(a_to_b), std::move(b_to_a), sa, sb, std::move(pull), 0, 0, 0};
   out.cut_seconds = cut_seconds;
   out.embed_seconds = embed_seconds;
   out.locate_seconds = seconds_since(t0);

@@ -186,6 +186,28 @@ TEST_F(HomeomorphismCli, BadReportPathExitsTwoAndWritesNothing) {
   EXPECT_TRUE(fs::exists(dir_ / "new_out" / "report.html"));
 }
 
+TEST_F(HomeomorphismCli, SmoothedAndPulledMapStaysBijectiveAndReinfersM) {
+  const auto plain = run(homeo("--vtpm " + file("twist.vtpm") + " -o " + file("plain_for_smooth") + " -q"));
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const auto r = run(homeo("--vtpm " + file("twist.vtpm") + " --smooth 4 --pull 4 -o " + file("smooth") + " -q"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto before = read_json(dir_ / "plain_for_smooth" / "homeomorphism.json");
+  const auto after = read_json(dir_ / "smooth" / "homeomorphism.json");
+  EXPECT_EQ(before["smoothing"]["iterations_a"].get<int>(), 0);
+  EXPECT_GT(after["smoothing"]["iterations_a"].get<int>(), 0);
+  EXPECT_LT(after["smoothing"]["stretch_a"].get<double>(), after["smoothing"]["stretch_a_before"].get<double>());
+  EXPECT_FALSE(after["smoothing"]["pull_steps"].empty());
+  EXPECT_LT(after["smoothing"]["pull_residual"].get<double>(),
+            after["smoothing"]["pull_residual_before"].get<double>());
+  // Verified inside (exit 0 means both embeddings passed the flip and area checks); positive areas reported.
+  EXPECT_GT(after["min_area_ratio_b"].get<double>(), 0);
+  ASSERT_EQ(run("infer " + file("A.obj") + " " + file("B.obj") + " --vtpm " + file("smooth/a_to_b.vtpm") + " -o " +
+                file("smooth.json") + " -q")
+                .exit_code,
+            0);
+  EXPECT_EQ(read_json(dir_ / "smooth.json")["homology_map"], read_json(dir_ / "result.json")["homology_map"]);
+}
+
 TEST_F(HomeomorphismCli, BadInputExitsTwoAndWritesNothing) {
   const Surface torus = test::grid_torus(12, 6);
   write_mesh(file("torus.obj"), torus.V(), torus.F());
@@ -200,6 +222,9 @@ TEST_F(HomeomorphismCli, BadInputExitsTwoAndWritesNothing) {
        "the result was computed for a mesh A with"},
       {homeo("--root-a 99999999 -o " + file("bad")), "--root-a"},
       {homeo("--root-b 99999999 -o " + file("bad")), "--root-b"},
+      {homeo("--smooth -1 -o " + file("bad")), "--smooth -1"},
+      {homeo("--pull -1 --vtpm " + file("twist.vtpm") + " -o " + file("bad")), "--pull -1"},
+      {homeo("--pull 3 -o " + file("bad")), "--pull needs --vtpm"},
       {homeo("-o " + file("A.obj")), "directory"},
       // Read after the output directory exists: the failed run must remove the directory it created.
       {homeo("--vtpm " + file("garbage.vtpm") + " -o " + file("bad")), "garbage.vtpm:1"},
