@@ -85,21 +85,35 @@ file(GLOB HOMAP_CLI_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(homap_cli ${HOMAP_CLI_SRC})
 set_target_properties(homap_cli PROPERTIES OUTPUT_NAME homap)
 target_link_libraries(homap_cli PRIVATE homap CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
-# CLI11 (header-only, no compiled mode in Debian's 2.1) and nlohmann-json are compiled again in every cli/*.cpp
-# (12 files, a third of a cold build's CPU), Eigen's dense decompositions in every solver file (17). Two unity
-# batches per target compile them once per core. Off by default under a compiler launcher, where ccache makes cold
-# builds cheap and a batch would make each edit recompile half the target.
+# Unity batches for cold builds: CLI11 and nlohmann-json are compiled again in every cli/*.cpp, Eigen's headers
+# and dense decompositions in every stage file; a batch parses and instantiates them once (measured:
+# docs/dependencies.md, "Set-up time"). Every target of more than one file gets them, new files join automatically
+# (the globs above); a target of four or more files gets two batches so that both cores have one. Off by default
+# under a compiler launcher, where ccache makes cold builds cheap and a batch would make each edit recompile half
+# the target. Files of one target share one translation unit: file-local names must differ between them.
 if(CMAKE_CXX_COMPILER_LAUNCHER)
   set(_homap_unity_default OFF)
 else()
   set(_homap_unity_default ON)
 endif()
-option(HOMAP_UNITY "Compile the CLI's and the solver's files in two unity batches each" ${_homap_unity_default})
+option(HOMAP_UNITY "Compile each stage library's and the CLI's files in one or two unity batches" ${_homap_unity_default})
 if(HOMAP_UNITY)
-  foreach(_target homap_cli homap_matching)
+  get_property(_homap_stages GLOBAL PROPERTY HOMAP_STAGE_TARGETS)
+  foreach(_target homap_cli ${_homap_stages})
+    get_target_property(_type ${_target} TYPE)
+    if(_type STREQUAL "INTERFACE_LIBRARY")
+      continue()
+    endif()
     get_target_property(_files ${_target} SOURCES)
+    list(FILTER _files INCLUDE REGEX "\\.(cpp|cxx)$")
     list(LENGTH _files _n)
-    math(EXPR _batch "(${_n} + 1) / 2")
+    if(_n LESS 2)
+      continue()
+    elseif(_n LESS 4)
+      set(_batch ${_n})
+    else()
+      math(EXPR _batch "(${_n} + 1) / 2")
+    endif()
     set_target_properties(${_target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${_batch})
   endforeach()
 endif()

@@ -119,6 +119,13 @@ void install_handlers_once() {
   (void)installed;
 }
 
+}  // namespace
+
+// Named, not anonymous: OutputBatch::Impl (external linkage) holds Temporary objects, and a member whose type has
+// internal linkage is an ODR hazard that GCC reports (-Wsubobject-linkage) once this file is not the main file,
+// as in a unity batch.
+namespace output_files_detail {
+
 class Temporary {
  public:
   explicit Temporary(const std::string& target) : path_(target + ".tmp-XXXXXX") {
@@ -158,6 +165,10 @@ class Temporary {
   int slot_ = -1;
   bool committed_ = false;
 };
+
+}  // namespace output_files_detail
+
+namespace {
 
 struct Content {
   const std::string& path;
@@ -199,7 +210,7 @@ void check_output_path(const std::string& path, const std::vector<std::string>& 
 
 struct OutputBatch::Impl {
   struct Pending {
-    std::unique_ptr<Temporary> temporary;
+    std::unique_ptr<output_files_detail::Temporary> temporary;
     std::string target, path;
   };
   struct Stream {
@@ -251,7 +262,7 @@ void write_atomically(const std::string& path, const std::function<void(std::ost
     batch->streams.push_back({t.path, path, content.str(), binary});
     return;
   }
-  auto temporary = std::make_unique<Temporary>(t.path);
+  auto temporary = std::make_unique<output_files_detail::Temporary>(t.path);
   fill(temporary->path(), path, {path, write, binary});
   // mkstemp creates 0600: keep an existing file's mode, else the usual mode of a new file.
   const mode_t mask = umask(0);

@@ -5,7 +5,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <regex>
 #include <vector>
 
 #include "homap/io.h"
@@ -166,8 +165,11 @@ MeshArrays read_off(const std::string& path, std::string_view text) {
   Tokens header(line);
   header.next(token);
   // [ST][C][N][4][n]OFF: texture coordinates, colours and normals follow x y z and are ignored.
-  static const std::regex keyword("(ST)?C?N?OFF");
-  if (!std::regex_match(std::string(token), keyword)) {
+  std::string_view variant = token;  // [ST][C][N]OFF, matched by hand: <regex> costs ~6 s of compile time
+  if (variant.substr(0, 2) == "ST") variant.remove_prefix(2);
+  if (variant.substr(0, 1) == "C") variant.remove_prefix(1);
+  if (variant.substr(0, 1) == "N") variant.remove_prefix(1);
+  if (variant != "OFF") {
     if (token.find("OFF") != std::string_view::npos)
       fail(path, lines.line_number(), "unsupported OFF variant " + quoted(token) + " (only 3D ASCII OFF)");
     fail(path, lines.line_number(), "expected the OFF header keyword, found " + quoted(token));
@@ -524,12 +526,16 @@ Surface read_surface(const std::string& path) {
     return Surface(std::move(arrays.V), std::move(arrays.F), path);
   } catch (const InputError& e) {
     // Surface names triangles by index; for text formats also say which file line the triangle came from.
-    static const std::regex face_number("face ([0-9]+)");
     const std::string message = e.what();
-    std::smatch m;
-    if (!face_line.empty() && std::regex_search(message, m, face_number)) {
-      const size_t f = std::stoul(m[1]);
-      if (f < face_line.size()) throw InputError(message + " [face " + m[1].str() + " is on line " +
+    const auto digit = [&](size_t i) { return i < message.size() && message[i] >= '0' && message[i] <= '9'; };
+    size_t at = message.find("face ");  // the first "face <number>"
+    while (at != std::string::npos && !digit(at + 5)) at = message.find("face ", at + 1);
+    if (!face_line.empty() && at != std::string::npos) {
+      size_t end = at + 5;
+      while (digit(end)) ++end;
+      const std::string number = message.substr(at + 5, end - at - 5);
+      const size_t f = number.size() < 10 ? std::stoul(number) : face_line.size();
+      if (f < face_line.size()) throw InputError(message + " [face " + number + " is on line " +
                                                  std::to_string(face_line[f]) + "]");
     }
     throw;

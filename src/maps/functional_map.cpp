@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <numeric>
-#include <regex>
 
 #include "common/numbers.h"
 #include "homap/error.h"
@@ -25,6 +25,31 @@ std::string shape_string(Eigen::Index rows, Eigen::Index cols) {
 
 bool has_extension(const std::string& path, const std::string& ext) {
   return path.size() >= ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
+}
+
+// Finds `'key' :` in a .npy header (a Python dict literal) and passes the position after it to `accept`; true
+// once one occurrence is accepted. Hand-written: <regex> costs ~6 s of compile time per file that uses it.
+template <class Accept>
+bool npy_header_value(const std::string& header, const std::string& key, Accept accept) {
+  const std::string quoted = "'" + key + "'";
+  for (size_t at = header.find(quoted); at != std::string::npos; at = header.find(quoted, at + 1)) {
+    size_t p = at + quoted.size();
+    while (p < header.size() && std::isspace(static_cast<unsigned char>(header[p]))) ++p;
+    if (p == header.size() || header[p] != ':') continue;
+    ++p;
+    while (p < header.size() && std::isspace(static_cast<unsigned char>(header[p]))) ++p;
+    if (accept(p)) return true;
+  }
+  return false;
+}
+
+// The text between `open` at header[p] and the next `close`.
+bool npy_delimited(const std::string& header, size_t p, char open, char close, std::string& value) {
+  if (p == header.size() || header[p] != open) return false;
+  const size_t end = header.find(close, p + 1);
+  if (end == std::string::npos) return false;
+  value = header.substr(p + 1, end - p - 1);
+  return true;
 }
 
 }  // namespace
@@ -47,27 +72,36 @@ Eigen::MatrixXd read_npy(const std::string& path) {
   std::string header(header_size, '\0');
   if (!in.read(header.data(), header_size)) throw InputError(path + ": truncated .npy header");
 
-  std::smatch m;
-  if (!std::regex_search(header, m, std::regex(R"('descr'\s*:\s*'([^']*)')")))
+  std::string descr;
+  if (!npy_header_value(header, "descr", [&](size_t p) { return npy_delimited(header, p, '\'', '\'', descr); }))
     throw InputError(path + ": .npy header has no 'descr'");
-  const std::string descr = m[1];
   size_t item = 0;
   if (descr == "<f8") item = 8;
   else if (descr == "<f4") item = 4;
   else throw InputError(path + ": .npy dtype '" + descr + "' is not supported (need little-endian float64 or float32)");
-  if (!std::regex_search(header, m, std::regex(R"('fortran_order'\s*:\s*(True|False))")))
+  bool fortran = false;
+  const auto order = [&](size_t p) {
+    fortran = header.compare(p, 4, "True") == 0;
+    return fortran || header.compare(p, 5, "False") == 0;
+  };
+  if (!npy_header_value(header, "fortran_order", order))
     throw InputError(path + ": .npy header has no 'fortran_order'");
-  const bool fortran = m[1] == "True";
-  if (!std::regex_search(header, m, std::regex(R"('shape'\s*:\s*\(([^)]*)\))")))
+  std::string dims;
+  if (!npy_header_value(header, "shape", [&](size_t p) { return npy_delimited(header, p, '(', ')', dims); }))
     throw InputError(path + ": .npy header has no 'shape'");
   std::vector<long long> shape;
-  const std::string dims = m[1];
-  const std::regex number(R"(\d+)");
-  for (std::sregex_iterator it(dims.begin(), dims.end(), number), end; it != end; ++it) {
+  for (size_t p = 0; p < dims.size();) {  // the digit runs of "(rows, cols)", "(n,)" or "()"
+    if (!std::isdigit(static_cast<unsigned char>(dims[p]))) {
+      ++p;
+      continue;
+    }
+    size_t end = p;
+    while (end < dims.size() && std::isdigit(static_cast<unsigned char>(dims[end]))) ++end;
     long long extent = 0;
-    if (!common::parse_integer(it->str(), extent) || extent > (1ll << 31))
+    if (!common::parse_integer(dims.substr(p, end - p), extent) || extent > (1ll << 31))
       throw InputError(path + ": .npy shape (" + dims + ") has an extent beyond 2^31");
     shape.push_back(extent);
+    p = end;
   }
   if (shape.size() > 2) throw InputError(path + ": .npy array has " + std::to_string(shape.size()) + " dimensions, need 1 or 2");
   const long long rows = shape.empty() ? 1 : shape[0], cols = shape.size() == 2 ? shape[1] : 1;

@@ -229,6 +229,39 @@ TEST(ReadMesh, MalformedInputsNameTheLine) {
   }
 }
 
+TEST(ReadMesh, OffHeaderVariants) {
+  TempDir dir;
+  const std::string body = "3 1 0\n0 0 0 9 9 9\n1 0 0 9 9 9\n0 1 0 9 9 9\n3 0 1 2\n";  // extra columns ignored
+  for (const std::string keyword : {"OFF", "COFF", "NOFF", "CNOFF", "STOFF", "STCOFF", "STCNOFF"}) {
+    write_bytes(dir.file("v.off"), keyword + "\n" + body);
+    EXPECT_EQ(read_mesh_arrays(dir.file("v.off")).V.rows(), 3) << keyword;
+  }
+  for (const std::string keyword : {"4OFF", "NCOFF", "OFFX", "STSTOFF", "nOFF"}) {
+    write_bytes(dir.file("v.off"), keyword + "\n" + body);
+    try {
+      read_mesh_arrays(dir.file("v.off"));
+      ADD_FAILURE() << keyword << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("v.off:1: unsupported OFF variant '" + keyword + "'"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// Surface names a bad triangle by index; read_surface adds the file line it came from (comments and vertex lines
+// in between, so the two differ).
+TEST(ReadMesh, SurfaceErrorsNameTheFaceLine) {
+  TempDir dir;
+  write_bytes(dir.file("r.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n# the faces\nf 1 2 3\n\nf 1 1 4\n");
+  try {
+    read_surface(dir.file("r.obj"));
+    FAIL() << "a repeated vertex accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("face 1 is degenerate"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[face 1 is on line 8]"), std::string::npos) << e.what();
+  }
+}
+
 TEST(WriteMesh, RoundTripsExactlyInEveryFormat) {
   TempDir dir;
   const Surface torus = test::grid_torus(9, 7);

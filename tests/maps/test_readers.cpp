@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "homap/error.h"
@@ -195,6 +196,36 @@ TEST(DenseMatrix, TextAndNpy) {
   expect_input_error([&] { read_npy(kData + "truncated.npy"); }, {"truncated.npy", "truncated"});
   expect_input_error([&] { read_npy(kData + "C2.txt"); }, {"C2.txt", "bad magic"});
   expect_input_error([&] { read_dense_matrix(kData + "ragged.txt"); }, {"ragged.txt:2:", "3 values"});
+}
+
+// The header is a Python dict literal: spacing and key order vary between writers; a key must be followed by
+// its value (a key mentioned elsewhere, e.g. inside another value, does not count).
+TEST(DenseMatrix, NpyHeaderVariants) {
+  test::TempDir dir;
+  const auto npy = [&](const std::string& name, std::string header, const std::string& data) {
+    header += std::string(118 - header.size(), ' ') + "\n";
+    test::write_bytes(dir.file(name), std::string("\x93NUMPY\x01\x00", 8) + char(header.size()) + '\0' + header + data);
+    return dir.file(name);
+  };
+  std::string two_doubles(16, '\0');
+  const double values[2] = {1.25, -3.5};
+  std::memcpy(two_doubles.data(), values, 16);
+  EXPECT_EQ(read_npy(npy("a.npy", "{'shape':(2,),'fortran_order':True,'descr':'<f8'}", two_doubles)),
+            Eigen::Vector2d(1.25, -3.5));
+  EXPECT_EQ(read_npy(npy("b.npy", "{ 'descr' :\t'<f8' , 'fortran_order' : False , 'shape' : ( 1 , 2 ) }", two_doubles)),
+            Eigen::RowVector2d(1.25, -3.5));
+  EXPECT_EQ(read_npy(npy("c.npy", "{'descr': '<f8', 'fortran_order': False, 'shape': (), }", two_doubles.substr(0, 8))),
+            Eigen::MatrixXd::Constant(1, 1, 1.25));
+  expect_input_error([&] { read_npy(npy("d.npy", "{'fortran_order': False, 'shape': (2,)}", two_doubles)); },
+                     {"d.npy", "no 'descr'"});
+  expect_input_error([&] { read_npy(npy("e.npy", "{'descr': '<f8', 'fortran_order': 0, 'shape': (2,)}", two_doubles)); },
+                     {"e.npy", "no 'fortran_order'"});
+  expect_input_error([&] { read_npy(npy("f.npy", "{'descr': '<f8', 'fortran_order': False, 'x': 'shape'}", two_doubles)); },
+                     {"f.npy", "no 'shape'"});
+  expect_input_error([&] { read_npy(npy("g.npy", "{'descr': '<f8', 'fortran_order': False, 'shape': (2,", two_doubles)); },
+                     {"g.npy", "no 'shape'"});
+  expect_input_error([&] { read_npy(npy("h.npy", "{'descr': '<f8, 'fortran_order': False, 'shape': (2,)}", two_doubles)); },
+                     {"h.npy", "dtype '<f8, '"});
 }
 
 TEST(FunctionalMap, ShapeErrors) {
