@@ -103,6 +103,23 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
   auto key = [&](Index v, int p) { return std::uint64_t(p) * std::uint64_t(s.num_vertices()) + std::uint64_t(v); };
   using Item = std::pair<double, std::int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  // Simple searches: a state is one arc; (vertex, periods, label slot) has up to paths_per_state of them, in key
+  // bits 60..62.
+  const int slots = q.simple ? std::clamp(q.paths_per_state, 1, 8) : 1;
+  bool exhausted = false;
+  auto create = [&](std::uint64_t k, Index w, int p, double d, std::int32_t from, int l) {
+    if (vertex.size() >= q.max_states) {
+      if (q.simple) return void(exhausted = true);  // gives up with the best loop so far
+      throw NumericalError(fmt::format(
+          "{}: the homology-cover search exceeded its budget of {} states (surface '{}', {} vertices)", q.what,
+          q.max_states, s.source(), s.num_vertices()));
+    }
+    const std::int32_t u = std::int32_t(vertex.size());
+    index.insert(k, u);
+    vertex.push_back(w), period.push_back(p), dist.push_back(d), parent.push_back(from), settled.push_back(0);
+    label.push_back(l);
+    queue.emplace(d + to_root[w], u);
+  };
   auto reach = [&](Index w, int p, double d, std::int32_t from, int l) {
     std::uint64_t k = key(w, p);
     std::int32_t u = index.find(k);
@@ -111,21 +128,20 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
       k |= std::uint64_t(1) << 63;
       u = index.find(k);
     }
-    if (u < 0) {
-      if (vertex.size() >= q.max_states)
-        throw NumericalError(fmt::format(
-            "{}: the homology-cover search exceeded its budget of {} states (surface '{}', {} vertices)", q.what,
-            q.max_states, s.source(), s.num_vertices()));
-      u = std::int32_t(vertex.size());
-      index.insert(k, u);
-      vertex.push_back(w), period.push_back(p), dist.push_back(d), parent.push_back(from), settled.push_back(0);
-      label.push_back(l);
-    } else {
-      if (label[u] != l || settled[u] || d >= dist[u]) return;  // a third label is dropped
-      dist[u] = d, parent[u] = from;
+    if (u < 0) return create(k, w, p, d, from, l);
+    if (label[u] != l) return;  // a third label is dropped
+    std::int32_t worst = -1;    // the unsettled arc to replace (the longest)
+    for (int slot = 0; slot < slots; ++slot) {
+      const std::int32_t t = slot == 0 ? u : index.find(k | (std::uint64_t(slot) << 60));
+      if (t < 0) return create(k | (std::uint64_t(slot) << 60), w, p, d, from, l);
+      if (!settled[t] && (worst < 0 || dist[t] > dist[worst])) worst = t;
     }
-    queue.emplace(d + to_root[w], u);
+    if (worst < 0 || d >= dist[worst]) return;
+    dist[worst] = d, parent[worst] = from;
+    queue.emplace(d + to_root[w], worst);
   };
+  // Simple searches: the vertices of the arc being extended, marked with its state id.
+  std::vector<std::int32_t> on_arc(q.simple ? s.num_vertices() : 0, -1);
   auto periods_after = [&](int p, Index h) {
     const Index e = s.edge(h);
     if (!edge_active[e]) return p;
@@ -138,17 +154,19 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
     if (h < 0 || q.blocked[w]) continue;
     reach(w, periods_after(zero, h), s.edge_length(s.edge(h)), -1, labelled ? q.out_labels[i] : 0);
   }
-  double best = std::numeric_limits<double>::infinity();
+  double best = q.max_length;
   std::int32_t best_state = -1;
   while (!queue.empty()) {
     const auto [f, id] = queue.top();
     queue.pop();
-    if (f >= best) break;
+    if (f >= best || exhausted) break;
     if (settled[id]) continue;
     settled[id] = 1;
     const Index v = vertex[id];
     const int p = period[id];
     const double d = dist[id];
+    if (q.simple)
+      for (std::int32_t t = id; t >= 0; t = parent[t]) on_arc[vertex[t]] = id;
     const Index h0 = s.vertex_halfedge(v);
     Index h = h0;
     do {
@@ -160,7 +178,7 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
           const double total = d + length[s.edge(h)];
           if (ok && total < best) best = total, best_state = id;
         }
-      } else if (!q.blocked[w]) {
+      } else if (!q.blocked[w] && !(q.simple && on_arc[w] == id)) {
         reach(w, periods_after(p, h), d + length[s.edge(h)], id, label[id]);
       }
       h = s.next_around(h);

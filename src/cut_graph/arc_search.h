@@ -1,6 +1,7 @@
 #pragma once
 // Shortest root-to-root arcs on a surface cut along earlier loops, in a prescribed homology class: Dijkstra (A*
 // with the surface distance back to the root as bound) on the homology cover, states (vertex, ∮ η).
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,14 @@ struct ArcQuery {
   bool free_class = false;
   std::vector<Eigen::VectorXi> independent_of;
   std::size_t max_states = 30'000'000;
+  /// Only vertex-simple loops: an arc is never extended to a vertex already on it (its projection to the
+  /// surface, whatever the periods). Each (vertex, periods) state then keeps up to `paths_per_state` distinct
+  /// arcs (the shortest found), since the shortest arc to a state may be blocked by itself later on.
+  bool simple = false;
+  int paths_per_state = 4;
+  /// Loops longer than this are not searched (a simple search without a simple solution would otherwise
+  /// enumerate simple arcs up to the budget); a simple search that exceeds max_states gives up (std::nullopt).
+  double max_length = std::numeric_limits<double>::infinity();
   std::string what;                          ///< names the search in errors
 };
 
@@ -33,6 +42,9 @@ struct ArcResult {
 
 /// The shortest loop root -> out spoke -> ... -> in spoke -> root through unblocked vertices with the
 /// requested periods; std::nullopt when none exists. NumericalError when the state budget is exceeded.
+/// With `simple`, the shortest vertex-simple such loop found by the bounded multi-label search (a label-setting
+/// search with at most paths_per_state arcs per state: exact when that bound is never hit, a heuristic otherwise;
+/// the result is always simple).
 std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& query);
 
 }  // namespace homap::cut_detail

@@ -14,6 +14,9 @@ namespace homap::cut_detail {
 namespace {
 
 constexpr int kMaxRepairs = 12;
+// The simple search's bounds: loops up to this factor longer than the shortest (non-simple) one, and states.
+constexpr double kSimpleStretch = 3;
+constexpr std::size_t kSimpleStates = 2'000'000;
 
 /// The root's neighbours counter-clockwise and the loop end (or 0) on each spoke.
 struct Star {
@@ -53,6 +56,15 @@ std::vector<Index> gap(const Star& star, int after) {
     out.push_back(star.spokes[i % d]);
   }
   return out;
+}
+
+bool is_simple(const ArcResult& arc, Index num_vertices) {
+  std::vector<char> seen(num_vertices, 0);
+  for (std::size_t i = 1; i < arc.loop.size(); ++i) {
+    if (seen[arc.loop[i]]) return false;
+    seen[arc.loop[i]] = 1;
+  }
+  return true;
 }
 
 }  // namespace
@@ -169,19 +181,17 @@ void grow_loop(Side& side, const LoopRequest& request, std::size_t max_states, R
   if (k > 0) short_sectors(split);
   if (!split.empty()) refine(split);
   if (std::vector<char> more; k > 0 && short_sectors(more)) refine(more);
-  // A shortest loop may touch itself, typically a lasso whose stem runs out and back along the same edges (the
-  // mesh is too coarse for two parallel paths). Repair: the repeated vertices are kept out of the next search (a
-  // slit or puncture of the cut surface, so the class and the sectors stay realizable) and the edges around
-  // them are split, which opens corridors on both sides.
-  std::vector<char> avoided(side.pm.surface().num_vertices(), 0);
+  // A shortest loop may touch itself: a lasso whose stem runs out and back along the same edges (the mesh is too
+  // coarse for two parallel paths), or turns the short way round through one vertex. Then the shortest simple
+  // loop is searched for; when none is found, the edges around the loop are split (corridors on both sides) and
+  // both searches run again. (Keeping the touching vertices out of the next search was the earlier repair: for a
+  // loop that retraces a whole turn they form a closed wall that separates the cut surface.)
   for (int attempt = 0;; ++attempt) {
     const Surface& s = side.pm.surface();
     const Star star = root_star(side);
     ArcQuery q;
     q.root = side.root;
     q.blocked = cut_vertices(side);
-    avoided.resize(s.num_vertices(), 0);
-    for (Index v = 0; v < s.num_vertices(); ++v) q.blocked[v] = q.blocked[v] || avoided[v];
     q.target = request.periods;
     q.free_class = free_class;
     q.independent_of = earlier;
@@ -220,28 +230,34 @@ void grow_loop(Side& side, const LoopRequest& request, std::size_t max_states, R
       q.out_spokes = request.sectors.out_first ? first : second;
       q.in_spokes = request.sectors.out_first ? second : first;
     }
-    const std::optional<ArcResult> arc = shortest_arc(side.pm, q);
+    std::optional<ArcResult> arc = shortest_arc(side.pm, q);
+    if (arc && !is_simple(*arc, s.num_vertices())) {
+      // The shortest loop touches itself; the shortest vertex-simple one on this mesh, when the bounded search
+      // finds one, is taken instead (a helix where the shortest loop winds several times through one vertex).
+      q.simple = true;
+      q.max_length = kSimpleStretch * arc->length;
+      q.max_states = std::min(max_states, kSimpleStates);
+      if (std::optional<ArcResult> simple = shortest_arc(side.pm, q)) arc = std::move(simple);
+    }
     if (!arc)
       throw NumericalError(fmt::format("{}: no loop in the requested class avoids the earlier loops between the "
                                        "requested sectors at the root{}",
                                        q.what, attempt ? fmt::format(" (after {} repairs)", attempt) : ""));
-    std::vector<int> count(s.num_vertices(), 0);
-    std::vector<Index> repeated;
-    for (std::size_t i = 1; i < arc->loop.size(); ++i)
-      if (++count[arc->loop[i]] == 2) repeated.push_back(arc->loop[i]);
-    if (repeated.empty()) {
+    if (is_simple(*arc, s.num_vertices())) {
       side.loops.push_back(arc->loop);
       if (!side.labels.empty() || request.label >= 0) side.labels.push_back(request.label >= 0 ? request.label : k);
       return;
     }
     if (attempt >= kMaxRepairs)
-      throw NumericalError(fmt::format("{}: the shortest loop in the requested class is still not simple after "
-                                       "{} repairs",
+      throw NumericalError(fmt::format("{}: no simple loop in the requested class found (the shortest is not "
+                                       "simple) after {} repairs",
                                        q.what, attempt));
     const std::vector<char> cut = cut_edges(side);
     std::vector<char> split(s.num_edges(), 0);
-    for (Index v : repeated) {
-      avoided[v] = 1;
+    // No simple loop was found either: the mesh is too coarse along the whole course for the turns to run side
+    // by side (a helix needs parallel strands), so the band of edges around the shortest loop is split.
+    const std::vector<Index> around(arc->loop.begin() + 1, arc->loop.end());
+    for (Index v : around) {
       const Index h0 = s.vertex_halfedge(v);
       Index h = h0;
       do {

@@ -53,9 +53,10 @@ struct LoopRequest {
   int label = -1;  ///< the loop's label in rotation codes (-1: its index)
 };
 
-/// Adds the shortest loop satisfying the request. Refines first (split_chords, and each sector between
-/// consecutive ends gets at least two spokes) and where the loop found is not simple (repairs). Throws
-/// NumericalError when no loop is found or none is simple after the repairs.
+/// Adds the shortest loop satisfying the request, or when that is not simple the shortest simple one found.
+/// Refines first (split_chords, and each sector between consecutive ends gets at least two spokes) and where no
+/// simple loop is found (repairs: the band around the shortest loop). Throws NumericalError when no loop is
+/// found or none is simple after the repairs.
 void add_loop(Side& side, const LoopRequest& request, std::size_t max_states);
 
 }  // namespace homap::cut_detail

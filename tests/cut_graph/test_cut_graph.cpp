@@ -113,6 +113,21 @@ TEST(CutGraph, CoarseTorusEveryUnimodularMap) {
   }
 }
 
+TEST(CutGraph, CoarseTorusShearsWhoseShortestLoopsAreNotSimple) {
+  // ±[[1, 0], [k, 1]] and ±[[1, k], [0, 1]], |k| <= 4. Classes such as a + 3b are cheapest as several turns of
+  // the short meridian through one vertex, not simple; B's loops are the shortest simple ones found (helices).
+  const Surface s = test::grid_torus(12, 6);
+  const HomologyBasis basis = tree_cotree_basis(s);
+  for (int k = -4; k <= 4; ++k)
+    for (int sign : {1, -1})
+      for (const MatrixXi& shear : {(MatrixXi(2, 2) << 1, 0, k, 1).finished(), (MatrixXi(2, 2) << 1, k, 0, 1).finished()}) {
+        const MatrixXi m = sign * shear;
+        SCOPED_TRACE(::testing::Message() << m);
+        const CompatibleCutGraphs c = compatible_cut_graphs(s, basis, s, basis, m);
+        check_pair(c, s, basis, s, basis, m);
+      }
+}
+
 TEST(CutGraph, GeneratedSurfacesWithTwists) {
   for (int g = 2; g <= 4; ++g) {
     SCOPED_TRACE(g);

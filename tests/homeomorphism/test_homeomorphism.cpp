@@ -205,6 +205,24 @@ TEST(Homeomorphism, GeneratedSurfacesGenus3To8) {
   }
 }
 
+TEST(Homeomorphism, CoarseTorusMapsWhoseShortestLoopsAreNotSimple) {
+  // A + 3b and the like: the shortest loop in the class winds round the short way several times through one
+  // vertex; B's loops are the shortest simple ones (helices) and the maps carry M.
+  const Surface s = test::grid_torus(12, 6);
+  const HomologyBasis basis = tree_cotree_basis(s);
+  for (const MatrixXi& m : {(MatrixXi(2, 2) << 1, 0, 3, 1).finished(), (MatrixXi(2, 2) << 1, 0, -3, 1).finished(),
+                            (MatrixXi(2, 2) << 1, 0, 4, 1).finished()}) {
+    SCOPED_TRACE(::testing::Message() << m);
+    // The cut graph and both embeddings are verified inside; the two maps are inverse to each other. (On this
+    // 72-vertex torus the overlay is too coarse for the map-based re-inference: docs/homeomorphism.md, limits.)
+    const Homeomorphism h = homeomorphism(s, basis, s, basis, m);
+    EXPECT_EQ(h.embedding_a.non_positive, 0);
+    EXPECT_EQ(h.embedding_b.non_positive, 0);
+    EXPECT_EQ(h.cut.b.classes, m * h.cut.a.classes);
+    EXPECT_LT(median_round_trip_error(s, s, h), 2 * mean_edge_length(s));
+  }
+}
+
 TEST(Homeomorphism, OrientationReversingMapIsRefused) {
   const Surface s = test::grid_torus(12, 6);
   const HomologyBasis basis = tree_cotree_basis(s);
