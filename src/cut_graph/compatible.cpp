@@ -106,7 +106,15 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
   // A: the greedy system (each loop the shortest whose class is independent of the earlier ones, crossing an
   // earlier one), so that on B every loop's two ends fall into different sectors.
   Side side_a{cut_detail::period_mesh(a, cochains_a), root_a, {}, {}, "A"};
-  for (int k = 0; k < 2 * g; ++k) cut_detail::add_loop(side_a, {}, options.max_states);
+  for (int k = 0; k < 2 * g; ++k) {
+    try {
+      cut_detail::add_loop(side_a, {}, options.max_states);
+    } catch (const NumericalError&) {  // the mesh is as before: try the simple search
+      cut_detail::LoopRequest simple;
+      simple.simple_search = true;
+      cut_detail::add_loop(side_a, simple, options.max_states);
+    }
+  }
   LoopSystem system_a = finish_side(side_a, cochains_a);
   Side side_b{cut_detail::period_mesh(b, cochains_b), root_b, {}, {}, "B"};
   // B's loops are placed in A's order where possible. A loop whose shortest representative cannot be made
@@ -117,7 +125,13 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
   std::string failures;
   bool complete = false;
   std::mt19937 shuffle(17);
-  for (int round = 0; round <= kReorderings && !complete; ++round) {
+  // First with the lasso repairs only, all orders; then, if that fails, all orders with the simple search (B's
+  // loops are then the shortest simple ones found; kept second so that pairs that succeed the first way keep
+  // their loop systems: docs/homeomorphism.md, limits).
+  for (int attempt = 0; attempt < 2 * (kReorderings + 1) && !complete; ++attempt) {
+    const int round = attempt % (kReorderings + 1);
+    const bool simple_search = attempt > kReorderings;
+    if (round == 0) shuffle.seed(17);
     side_b = fresh_b;
     std::vector<int> placed, pending(2 * g);
     std::iota(pending.begin(), pending.end(), 0);
@@ -131,10 +145,11 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
         request.free_sectors = false;
         request.sectors = cut_detail::sectors_of_loop(system_a.rotation, placed, k);
         request.label = k;
+        request.simple_search = simple_search;
         try {  // a failed attempt leaves side_b as it was (its repairs are discarded)
           cut_detail::add_loop(side_b, request, options.max_states);
         } catch (const NumericalError& e) {
-          if (round == 0) failures += fmt::format("\n  {}", e.what());
+          if (attempt == kReorderings + 1) failures += fmt::format("\n  {}", e.what());
           continue;
         }
         placed.push_back(k);
@@ -147,7 +162,8 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
   }
   if (!complete)
     throw NumericalError(fmt::format("cut graph on B ({}): the loops cannot all be placed as simple loops (A's order "
-                                     "and {} other orders tried); in A's order:{}",
+                                     "and {} other orders tried, with and without the simple search); in A's order "
+                                     "with it:{}",
                                      b.source(), kReorderings, failures));
   // Back to A's labels.
   std::vector<std::vector<Index>> ordered(2 * g);

@@ -182,16 +182,18 @@ void grow_loop(Side& side, const LoopRequest& request, std::size_t max_states, R
   if (!split.empty()) refine(split);
   if (std::vector<char> more; k > 0 && short_sectors(more)) refine(more);
   // A shortest loop may touch itself: a lasso whose stem runs out and back along the same edges (the mesh is too
-  // coarse for two parallel paths), or turns the short way round through one vertex. Then the shortest simple
-  // loop is searched for; when none is found, the edges around the loop are split (corridors on both sides) and
-  // both searches run again. (Keeping the touching vertices out of the next search was the earlier repair: for a
-  // loop that retraces a whole turn they form a closed wall that separates the cut surface.)
+  // coarse for two parallel paths), or turns the short way round through one vertex. Repairs: see
+  // LoopRequest::simple_search. (Avoiding the touching vertices fails for a loop that retraces a whole turn:
+  // they form a closed wall that separates the cut surface.)
+  std::vector<char> avoided(side.pm.surface().num_vertices(), 0);
   for (int attempt = 0;; ++attempt) {
     const Surface& s = side.pm.surface();
     const Star star = root_star(side);
     ArcQuery q;
     q.root = side.root;
     q.blocked = cut_vertices(side);
+    avoided.resize(s.num_vertices(), 0);
+    for (Index v = 0; v < s.num_vertices(); ++v) q.blocked[v] = q.blocked[v] || avoided[v];
     q.target = request.periods;
     q.free_class = free_class;
     q.independent_of = earlier;
@@ -231,7 +233,7 @@ void grow_loop(Side& side, const LoopRequest& request, std::size_t max_states, R
       q.in_spokes = request.sectors.out_first ? second : first;
     }
     std::optional<ArcResult> arc = shortest_arc(side.pm, q);
-    if (arc && !is_simple(*arc, s.num_vertices())) {
+    if (arc && request.simple_search && !is_simple(*arc, s.num_vertices())) {
       // The shortest loop touches itself; the shortest vertex-simple one on this mesh, when the bounded search
       // finds one, is taken instead (a helix where the shortest loop winds several times through one vertex).
       q.simple = true;
@@ -254,9 +256,15 @@ void grow_loop(Side& side, const LoopRequest& request, std::size_t max_states, R
                                        q.what, attempt));
     const std::vector<char> cut = cut_edges(side);
     std::vector<char> split(s.num_edges(), 0);
-    // No simple loop was found either: the mesh is too coarse along the whole course for the turns to run side
-    // by side (a helix needs parallel strands), so the band of edges around the shortest loop is split.
-    const std::vector<Index> around(arc->loop.begin() + 1, arc->loop.end());
+    // Simple search: none was found either, the mesh is too coarse along the whole course for the turns to run
+    // side by side (a helix needs parallel strands), so the band of edges around the shortest loop is split.
+    // Otherwise the touching vertices are avoided and the edges around them split.
+    std::vector<Index> around;
+    std::vector<int> count(s.num_vertices(), 0);
+    for (std::size_t i = 1; i < arc->loop.size(); ++i)
+      if (request.simple_search || ++count[arc->loop[i]] == 2) around.push_back(arc->loop[i]);
+    if (!request.simple_search)
+      for (Index v : around) avoided[v] = 1;
     for (Index v : around) {
       const Index h0 = s.vertex_halfedge(v);
       Index h = h0;

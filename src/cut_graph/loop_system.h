@@ -51,6 +51,10 @@ struct LoopRequest {
   bool free_sectors = true;
   Sectors sectors;
   int label = -1;  ///< the loop's label in rotation codes (-1: its index)
+  /// How a loop whose shortest representative is not simple is repaired. false: the touching vertices are kept
+  /// out of the next search and the edges around them split (enough for lassos on coarse meshes); true: the
+  /// shortest simple loop is searched for, and where none is found the band around the loop is split.
+  bool simple_search = false;
 };
 
 /// Adds the shortest loop satisfying the request, or when that is not simple the shortest simple one found.
