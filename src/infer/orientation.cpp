@@ -72,9 +72,9 @@ OrientedSolve solve_oriented(const MatchingProblem& problem, const MatchingOptio
   if (mode == OrientationMode::Auto && ev.form_sign < 0) first = Orientation::Reversing;  // usually the winner
   MatchingResult chosen = solve(problem, first, options);
   // The decision needs only whether the rival comes within kMinOrientationMargin of the answer: once its bound
-  // is past that, searching on would only sharpen a margin that is already decisive (a clean genus-8 map spent its
-  // whole time limit there).
-  secondary.cutoff = chosen.objective + kMinOrientationMargin * (chosen.unit > 0 ? chosen.unit : 1.0);
+  // is well past that, searching on would only sharpen a margin that is already decisive (a clean genus-8 map spent
+  // its whole time limit there). Twice the margin, so that a bound stopped at the cutoff never rounds below it.
+  secondary.cutoff = chosen.objective + 2 * kMinOrientationMargin * (chosen.unit > 0 ? chosen.unit : 1.0);
   MatchingResult rival = solve(problem, other(first), secondary);
   ev.orientation = first;
   if (mode == OrientationMode::Auto) {
