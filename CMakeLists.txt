@@ -69,7 +69,7 @@ homap_stage(result_format DEPS homap_infer nlohmann_json::nlohmann_json PRIVATE_
 homap_stage(fields    DEPS homap_harmonic homap_paths homap_io PRIVATE_DEPS fmt::fmt)                  # harmonic and direction fields transferred by M̄ (Sec. 6.3)
 homap_stage(cut_graph DEPS homap_paths homap_maps PRIVATE_DEPS fmt::fmt)     # compatible cut graphs (Sec. 6.4)
 homap_stage(homeomorphism DEPS homap_cut_graph homap_operators PRIVATE_DEPS fmt::fmt) # bijective map A <-> B
-homap_stage(report    DEPS homap_result_format homap_paths homap_io homap_homeomorphism nlohmann_json::nlohmann_json
+homap_stage(report    DEPS homap_result_format homap_paths homap_io homap_homeomorphism homap_layout nlohmann_json::nlohmann_json
                       PRIVATE_DEPS fmt::fmt)                                # HTML report (cut graphs too), exports
 homap_stage(layout    DEPS homap_cut_graph PRIVATE_DEPS homap_io fmt::fmt)   # layout transfer (Sec. 6.5)
 include(report/viewer/viewer.cmake)                                         # three.js viewer bundled into homap_report

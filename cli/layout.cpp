@@ -1,5 +1,5 @@
 // homap layout RESULT.json A_MESH B_MESH LAYOUT_FILE -o OUT_DIR [--vtpm MAP | --nodes-b FILE]
-//              [--no-homology-constraint]
+//              [--no-homology-constraint] [--report OUT.html]
 // Layout transfer (paper Sec. 6.5, Fig. 16; docs/layout.md): the layout's graph embedded on B with A's cyclic
 // orders and every cycle in the class M applied to its class on A.
 #include <fmt/format.h>
@@ -14,6 +14,7 @@
 #include "homap/io.h"
 #include "homap/layout.h"
 #include "homap/maps.h"
+#include "homap/report.h"
 #include "output_dir.h"
 #include "result_bases.h"
 
@@ -23,6 +24,7 @@ namespace {
 struct LayoutArgs {
   std::string result, mesh_a, mesh_b, layout, output, vtpm, nodes_b;
   bool no_constraint = false;
+  std::string report;
   std::size_t max_states = LayoutOptions{}.max_states;
 };
 
@@ -90,11 +92,20 @@ int run(const LayoutArgs& args) {
     }
   }
 
+  const std::vector<std::string> inputs = {args.result, args.mesh_a, args.mesh_b, args.layout, args.vtpm, args.nodes_b};
+  // The report is checked before the output directory is made (a bad path leaves nothing), unless it goes into it.
+  std::error_code ec_report, ec_output;
+  const bool report_in_output =
+      !args.report.empty() &&
+      fs::weakly_canonical(fs::absolute(args.report), ec_report).parent_path() ==
+          fs::weakly_canonical(fs::absolute(args.output), ec_output) &&
+      !ec_report && !ec_output;
+  if (!args.report.empty() && !report_in_output) check_output_path(args.report, inputs);
   OutputDirectory out_dir(args.output);
   const auto out = [&](const char* name) { return out_dir.file(name); };
-  const std::vector<std::string> inputs = {args.result, args.mesh_a, args.mesh_b, args.layout, args.vtpm, args.nodes_b};
+  if (report_in_output) check_output_path(args.report, inputs);
   for (const char* name : {"a_refined.obj", "b_refined.obj", "paths_a.txt", "paths_b.txt", "layout_a.obj",
-                           "layout_b.obj", "layout.json"})
+                           "layout_b.obj", "layout_a.ply", "layout_b.ply", "layout.json"})
     check_output_path(out(name), inputs);
 
   const LayoutTransfer t =
@@ -107,6 +118,8 @@ int run(const LayoutArgs& args) {
   write_paths(out("paths_b.txt"), layout, t.b, "B");
   write_polylines(out("layout_a.obj"), t.a);
   write_polylines(out("layout_b.obj"), t.b);
+  write_paths_ply(out("layout_a.ply"), t.a.mesh.surface, t.a.paths);  // edge k in the report's color k
+  write_paths_ply(out("layout_b.ply"), t.b.mesh.surface, t.b.paths);
   nlohmann::json summary = {{"format", "homap-layout"},
                             {"version", 1},
                             {"layout", args.layout},
@@ -124,6 +137,7 @@ int run(const LayoutArgs& args) {
                             {"vertices_added_b", t.b.vertices_added()},
                             {"seconds", t.seconds}};
   write_atomically(out("layout.json"), [&](std::ostream& o) { o << summary.dump(2) << "\n"; });
+  if (!args.report.empty()) write_report_html(args.report, layout_report(stored.result, a, b, t, summary));
   batch.commit();
   out_dir.keep();
   if (Log::level > 0) {
@@ -132,8 +146,8 @@ int run(const LayoutArgs& args) {
                              t.b.vertices_added(), t.seconds);
     if (!t.classes_match)
       std::cerr << "note: without the homology constraint B's cycles are not all in the classes M h_A\n";
-    std::cerr << fmt::format("wrote {}/{{a_refined.obj, b_refined.obj, paths_a.txt, paths_b.txt, layout_a.obj, "
-                             "layout_b.obj, layout.json}}\n",
+    std::cerr << fmt::format("wrote {}/{{a_refined.obj, b_refined.obj, paths_a.txt, paths_b.txt, layout_{{a,b}}.obj, "
+                             "layout_{{a,b}}.ply, layout.json}}\n",
                              args.output);
   }
   return 0;
@@ -153,6 +167,7 @@ const Registration layout_registration{Command{
       sub.add_option("--nodes-b", args->nodes_b, "the nodes' vertices on B, one per line");
       sub.add_flag("--no-homology-constraint", args->no_constraint,
                    "B's edges: shortest paths in A's cyclic orders, any class (the paper's Fig. 16d; loses twists)");
+      sub.add_option("--report", args->report, "also write an HTML report: the layout's paths on A and B");
       sub.add_option("--max-states", args->max_states,
                      "covering-graph states per path search at most (about 40 bytes each); beyond: exit 3")
           ->check(CLI::Range(std::size_t{1}, std::size_t{2'000'000'000}));

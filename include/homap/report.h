@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "homap/homeomorphism.h"
+#include "homap/layout.h"
 #include "homap/infer.h"
 #include "homap/maps.h"
 #include "homap/result_format.h"
@@ -120,6 +121,12 @@ ReportInputs stored_result_report(const StoredResult& result, const Surface& a, 
 ReportInputs homeomorphism_report(const StoredResult& result, const Surface& a, const Surface& b,
                                   const Homeomorphism& h, const nlohmann::json& summary);
 
+/// The report of a layout transfer (`homap layout --report`) on the original meshes: the result's panel, the
+/// layout's paths on both sides as open curves (edge k in color k on A and on B, the nodes marked), the basis
+/// cycles hidden at load, and `summary` (layout.json) as a panel section.
+ReportInputs layout_report(const StoredResult& result, const Surface& a, const Surface& b, const LayoutTransfer& t,
+                           const nlohmann::json& summary);
+
 /// Checker colors of a refined mesh of a homeomorphism (`a_side`: A's, by its own positions; else B's, by the
 /// positions of its vertices' images on A, refined_vertex_images), with the pattern of homeomorphism_report.
 std::vector<std::array<unsigned char, 3>> homeomorphism_checker_colors(const Surface& a, const Homeomorphism& h,
@@ -137,6 +144,9 @@ void write_cycles_obj(const std::string& path, const Surface& surface,
 /// int cycle, uchar red green blue in the report's palette); one edge per consecutive vertex pair, closed.
 void write_cycles_ply(const std::string& path, const Surface& surface,
                       const std::vector<std::vector<Index>>& loops);
+/// Open paths (e.g. a layout's edges) in the same PLY format: n - 1 edges per path of n vertices, `cycle` = path
+/// index. InputError for a path shorter than 2 vertices, a vertex out of range or non-adjacent consecutive ones.
+void write_paths_ply(const std::string& path, const Surface& surface, const std::vector<std::vector<Index>>& paths);
 
 /// A named per-vertex scalar field (|V| values).
 using VertexField = std::pair<std::string, Eigen::VectorXd>;

@@ -1,4 +1,6 @@
 // Viewer exports: cycles as OBJ / PLY polylines and meshes with per-vertex scalar fields as PLY properties.
+#include <fmt/format.h>
+
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -88,26 +90,29 @@ void write_cycles_obj(const std::string& path, const Surface& surface,
   });
 }
 
-void write_cycles_ply(const std::string& path, const Surface& surface,
-                      const std::vector<std::vector<Index>>& loops) {
-  check_vertex_loops(surface, loops, path + ": cycle");
-  size_t vertices = 0;
-  for (const auto& loop : loops) vertices += loop.size();
+namespace {
+
+/// Polylines as binary PLY (the write_cycles_ply format); closed: an edge back from the last vertex to the first.
+void write_polylines_ply_impl(const std::string& path, const Surface& surface,
+                              const std::vector<std::vector<Index>>& lines, bool closed) {
+  size_t vertices = 0, edges = 0;
+  for (const auto& line : lines) vertices += line.size(), edges += closed ? line.size() : line.size() - 1;
   write_atomically(
       path,
       [&](std::ostream& out) {
-        out << "ply\nformat binary_little_endian 1.0\ncomment homap cycles on " << surface.source()
-            << "\nelement vertex " << vertices << "\nproperty float x\nproperty float y\nproperty float z\n"
-            << "element edge " << vertices
+        out << "ply\nformat binary_little_endian 1.0\ncomment homap " << (closed ? "cycles" : "paths") << " on "
+            << surface.source() << "\nelement vertex " << vertices
+            << "\nproperty float x\nproperty float y\nproperty float z\n"
+            << "element edge " << edges
             << "\nproperty int vertex1\nproperty int vertex2\nproperty int cycle\n"
                "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
-        for (const auto& loop : loops)
-          for (Index v : loop) put_position(out, surface, v);
+        for (const auto& line : lines)
+          for (Index v : line) put_position(out, surface, v);
         int first = 0;
-        for (size_t j = 0; j < loops.size(); ++j) {
+        for (size_t j = 0; j < lines.size(); ++j) {
           const auto color = cycle_color(int(j));
-          const int n = int(loops[j].size());
-          for (int i = 0; i < n; ++i) {
+          const int n = int(lines[j].size());
+          for (int i = 0; i < (closed ? n : n - 1); ++i) {
             put_le(out, std::int32_t(first + i));
             put_le(out, std::int32_t(first + (i + 1) % n));
             put_le(out, std::int32_t(j));
@@ -117,6 +122,31 @@ void write_cycles_ply(const std::string& path, const Surface& surface,
         }
       },
       true);
+}
+
+}  // namespace
+
+void write_cycles_ply(const std::string& path, const Surface& surface,
+                      const std::vector<std::vector<Index>>& loops) {
+  check_vertex_loops(surface, loops, path + ": cycle");
+  write_polylines_ply_impl(path, surface, loops, true);
+}
+
+void write_paths_ply(const std::string& path, const Surface& surface, const std::vector<std::vector<Index>>& paths) {
+  for (size_t j = 0; j < paths.size(); ++j) {
+    const auto& p = paths[j];
+    if (p.size() < 2)
+      throw InputError(fmt::format("{}: path {} needs at least 2 vertices, got {}", path, j, p.size()));
+    for (size_t i = 0; i < p.size(); ++i) {
+      if (p[i] < 0 || p[i] >= surface.num_vertices())
+        throw InputError(fmt::format("{}: path {} position {}: vertex {} out of range ({} has {} vertices)", path, j,
+                                     i, p[i], surface.source(), surface.num_vertices()));
+      if (i > 0 && surface.find_halfedge(p[i - 1], p[i]) < 0)
+        throw InputError(fmt::format("{}: path {} position {}: vertices {} and {} are not adjacent on {}", path, j,
+                                     i - 1, p[i - 1], p[i], surface.source()));
+    }
+  }
+  write_polylines_ply_impl(path, surface, paths, false);
 }
 
 void write_mesh_with_scalars_ply(const std::string& path, const Surface& surface,

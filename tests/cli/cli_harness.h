@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace homap::test {
 
 namespace fs = std::filesystem;
@@ -71,6 +73,15 @@ inline IntMatrix transpose(const IntMatrix& x) {
   for (size_t i = 0; i < x.size(); ++i)
     for (size_t j = 0; j < x[0].size(); ++j) t[j][i] = x[i][j];
   return t;
+}
+
+/// The metadata JSON a report embeds (script id "homap-meta"), e.g. its curve sets.
+inline nlohmann::json report_meta(const fs::path& p) {
+  const std::string html = read_text(p), tag = "id=\"homap-meta\">";
+  const std::size_t start = html.find(tag) + tag.size();
+  std::string text = html.substr(start, html.find("</script>", start) - start);
+  for (std::size_t at; (at = text.find("<\\/")) != std::string::npos;) text.replace(at, 3, "</");
+  return nlohmann::json::parse(text);
 }
 
 }  // namespace homap::test

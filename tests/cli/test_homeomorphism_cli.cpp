@@ -22,13 +22,7 @@ namespace {
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(test::read_text(p)); }
 
 /// The JSON meta block of an HTML report (docs/report.md "File layout").
-nlohmann::json report_meta(const fs::path& p) {
-  const std::string html = test::read_text(p), tag = "id=\"homap-meta\">";
-  const std::size_t start = html.find(tag) + tag.size();
-  std::string text = html.substr(start, html.find("</script>", start) - start);
-  for (std::size_t at; (at = text.find("<\\/")) != std::string::npos;) text.replace(at, 3, "</");
-  return nlohmann::json::parse(text);
-}
+using test::report_meta;
 
 /// The `l` elements of an OBJ as index lists (homap's mesh reader skips them).
 std::vector<std::vector<long>> obj_lines(const fs::path& p) {

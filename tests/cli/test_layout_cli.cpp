@@ -72,10 +72,11 @@ class LayoutCli : public ::testing::Test {
 };
 
 TEST_F(LayoutCli, WritesPathsOnTheRefinedMeshesWithTheImageClasses) {
-  const auto r = run(layout(file("layout.txt"), "--vtpm " + file("twist.vtpm") + " -o " + file("out")));
+  const auto r = run(layout(file("layout.txt"), "--vtpm " + file("twist.vtpm") + " -o " + file("out") + " --report " +
+                            file("layout.html")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* name : {"a_refined.obj", "b_refined.obj", "paths_a.txt", "paths_b.txt", "layout_a.obj",
-                           "layout_b.obj", "layout.json"})
+                           "layout_b.obj", "layout_a.ply", "layout_b.ply", "layout.json"})
     EXPECT_TRUE(fs::exists(dir_ / "out" / name)) << name;
   const auto summary = read_json(dir_ / "out" / "layout.json");
   EXPECT_EQ(summary["format"], "homap-layout");
@@ -105,6 +106,28 @@ TEST_F(LayoutCli, WritesPathsOnTheRefinedMeshesWithTheImageClasses) {
       EXPECT_EQ(paths[k].back(), nodes[to[k]]);
       for (std::size_t i = 0; i + 1 < paths[k].size(); ++i) EXPECT_GE(s.find_halfedge(paths[k][i], paths[k][i + 1]), 0);
     }
+    // The PLY polylines: the paths' vertices in order (float positions), n - 1 edges per path of n vertices.
+    const std::string ply = file(std::string("out/layout_") + side + ".ply");
+    const MeshArrays polylines = read_mesh_arrays(ply);
+    std::size_t points = 0, edges = 0, row = 0;
+    for (const auto& path : paths) {
+      points += path.size(), edges += path.size() - 1;
+      for (Index v : path) {
+        ASSERT_LT(row, std::size_t(polylines.V.rows()));
+        EXPECT_LT((polylines.V.row(Index(row++)).transpose() - s.position(v)).norm(), 1e-5 * s.bounding_box_diagonal());
+      }
+    }
+    EXPECT_EQ(std::size_t(polylines.V.rows()), points);
+    const std::string data = test::read_text(ply);
+    EXPECT_NE(data.substr(0, data.find("end_header")).find("element edge " + std::to_string(edges) + "\n"),
+              std::string::npos);
+    // The report: one open curve per layout edge, through as many points as the path has, the nodes marked.
+    const nlohmann::json meta = test::report_meta(dir_ / "layout.html");
+    const nlohmann::json& curves = meta["curves"][0];
+    EXPECT_FALSE(curves["closed"].get<bool>());
+    ASSERT_EQ(curves[side]["lengths"].size(), paths.size());
+    for (std::size_t k = 0; k < paths.size(); ++k) EXPECT_EQ(curves[side]["lengths"][k], paths[k].size());
+    EXPECT_EQ(curves[side]["mark_count"], nodes.size());
   }
   // The polylines: one `l` element per edge.
   const std::string obj = test::read_text(dir_ / "out" / "layout_b.obj");
@@ -177,6 +200,9 @@ TEST_F(LayoutCli, BadInputExitsTwoAndLeavesNothing) {
        "not both"},
       {layout(file("missing.txt"), bad), "missing.txt"},
       {layout(file("layout.txt"), "-o " + file("A.obj")), "directory"},
+      {layout(file("layout.txt"), "--vtpm " + file("twist.vtpm") + " --report " + file("no_such_dir/r.html") + bad),
+       "no_such_dir"},
+      {layout(file("layout.txt"), "--vtpm " + file("twist.vtpm") + " --report " + file("A.obj") + bad), "A.obj"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args);
