@@ -31,32 +31,13 @@ extern char** environ;
 
 using namespace homap;
 using bench::Clock;
+using bench::peak_memory_mb;
+using bench::process_cpu_seconds;
+using bench::reset_peak_memory;
 using bench::seconds_since;
 namespace fs = std::filesystem;
 
 namespace {
-
-// Peak resident memory since the last reset (Linux: writing 5 to clear_refs resets VmHWM).
-void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
-double peak_memory_mb() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmHWM:") {
-      double kb = 0;
-      status >> kb;
-      return kb / 1024.0;
-    }
-    status.ignore(1 << 20, '\n');
-  }
-  return 0;
-}
-
-double process_cpu_seconds() {  // all threads (CHOLMOD's BLAS workers included)
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 struct Stage {
   double seconds = 0, peak_mb = 0, cpu_seconds = 0;

@@ -25,13 +25,7 @@ using namespace homap;
 namespace {
 
 using bench::median;
-
-// CPU seconds of the whole process (every thread): fairer than wall time on a loaded machine.
-double process_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
+using bench::process_cpu_seconds;
 
 }  // namespace
 

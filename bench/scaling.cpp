@@ -44,27 +44,9 @@
 namespace {
 
 using namespace homap;
-
-double process_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
-double peak_memory_mb() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmHWM:") {
-      double kb = 0;
-      status >> kb;
-      return kb / 1024.0;
-    }
-    status.ignore(1 << 20, '\n');
-  }
-  return 0;
-}
+using bench::peak_memory_mb;
+using bench::process_cpu_seconds;
+using bench::reset_peak_memory;
 
 std::vector<long> parse_list(const char* text) {
   std::vector<long> out;

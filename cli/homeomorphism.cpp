@@ -91,12 +91,7 @@ int run(const HomeomorphismArgs& args) {
   std::vector<std::string> all_inputs = inputs;
   if (!args.vtpm.empty()) all_inputs.push_back(args.vtpm);
   // The report is checked before the output directory is made (a bad path leaves nothing), unless it goes into it.
-  std::error_code ec_report, ec_output;
-  const bool report_in_output =
-      !args.report.empty() &&
-      fs::weakly_canonical(fs::absolute(args.report), ec_report).parent_path() ==
-          fs::weakly_canonical(fs::absolute(args.output), ec_output) &&
-      !ec_report && !ec_output;
+  const bool report_in_output = !args.report.empty() && lies_in(args.report, args.output);
   if (!args.report.empty() && !report_in_output) check_output_path(args.report, all_inputs);
 
   // A failed run (a bad --vtpm, a construction that fails) removes the directory it created.

@@ -94,12 +94,7 @@ int run(const LayoutArgs& args) {
 
   const std::vector<std::string> inputs = {args.result, args.mesh_a, args.mesh_b, args.layout, args.vtpm, args.nodes_b};
   // The report is checked before the output directory is made (a bad path leaves nothing), unless it goes into it.
-  std::error_code ec_report, ec_output;
-  const bool report_in_output =
-      !args.report.empty() &&
-      fs::weakly_canonical(fs::absolute(args.report), ec_report).parent_path() ==
-          fs::weakly_canonical(fs::absolute(args.output), ec_output) &&
-      !ec_report && !ec_output;
+  const bool report_in_output = !args.report.empty() && lies_in(args.report, args.output);
   if (!args.report.empty() && !report_in_output) check_output_path(args.report, inputs);
   OutputDirectory out_dir(args.output);
   const auto out = [&](const char* name) { return out_dir.file(name); };

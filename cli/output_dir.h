@@ -39,4 +39,13 @@ class OutputDirectory {
   bool created_ = false;
 };
 
+/// Whether `file` (a report path) lies directly in `dir`: such a path can only be checked once the directory
+/// exists; any other is checked before it is made, so that a bad path leaves nothing.
+inline bool lies_in(const std::string& file, const std::string& dir) {
+  std::error_code ec_file, ec_dir;
+  const bool inside = std::filesystem::weakly_canonical(std::filesystem::absolute(file), ec_file).parent_path() ==
+                      std::filesystem::weakly_canonical(std::filesystem::absolute(dir), ec_dir);
+  return inside && !ec_file && !ec_dir;
+}
+
 }  // namespace homap::cli

@@ -8,28 +8,11 @@
 #include "infer/problem.h"
 
 namespace homap::infer_detail {
-namespace {
-
-// Vertex-edge incidence d of B: (d g)_e = g(E(e,1)) − g(E(e,0)).
-SparseMatrix closed_fit_incidence(const Surface& b) {
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(2 * size_t(b.num_edges()));
-  for (Index e = 0; e < b.num_edges(); ++e) {
-    t.emplace_back(e, b.E()(e, 0), -1.0);
-    t.emplace_back(e, b.E()(e, 1), 1.0);
-  }
-  SparseMatrix d(b.num_edges(), b.num_vertices());
-  d.setFromTriplets(t.begin(), t.end());
-  return d;
-}
-
-}  // namespace
-
 Eigen::MatrixXd closed_weighted_targets(const Surface& b, const Eigen::MatrixXd& BB, const Eigen::VectorXd& w,
                                         const Eigen::MatrixXcd& fields, const Eigen::MatrixXd& Y,
                                         const Eigen::MatrixXd& fallback) {
   Eigen::MatrixXd target = fallback;
-  const SparseMatrix d = closed_fit_incidence(b);
+  const SparseMatrix d = exterior_derivative0(b);  // (d g)_e = g(E(e,1)) − g(E(e,0))
   const SparseMatrix dt = d.transpose();
   std::unique_ptr<PositiveDefiniteSolver> solver;
   Eigen::MatrixXd BY(BB.rows(), BB.cols() + 1);
