@@ -19,8 +19,8 @@ namespace {
 
 constexpr double kPullLocateTolerance = 1e-9;  // barycentric slack when finding the refined face of a target
 constexpr double kPullStepShare = 0.9;         // of the largest flip-free step
-// Weight of the uniform Dirichlet term per interior vertex relative to one target (measured on the bundled example:
-// 0.1 lets the fit flip triangles at once, so the line search hardly moves; 10 moves 5 % of the way per round).
+// Weight of the uniform Dirichlet term per interior vertex relative to one target: too small, and the fit flips
+// triangles at once so the line search hardly moves; too large, and each round moves only a little.
 constexpr double kPullRegularization = 10;
 
 /// The corner of the regular `sides`-gon e^{2πij/sides}.

@@ -165,7 +165,7 @@ MeshArrays read_off(const std::string& path, std::string_view text) {
   Tokens header(line);
   header.next(token);
   // [ST][C][N][4][n]OFF: texture coordinates, colours and normals follow x y z and are ignored.
-  std::string_view variant = token;  // [ST][C][N]OFF, matched by hand: <regex> costs ~6 s of compile time
+  std::string_view variant = token;  // [ST][C][N]OFF, by hand: no <regex> (docs/dependencies.md)
   if (variant.substr(0, 2) == "ST") variant.remove_prefix(2);
   if (variant.substr(0, 1) == "C") variant.remove_prefix(1);
   if (variant.substr(0, 1) == "N") variant.remove_prefix(1);

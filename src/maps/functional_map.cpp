@@ -28,7 +28,7 @@ bool has_extension(const std::string& path, const std::string& ext) {
 }
 
 // Finds `'key' :` in a .npy header (a Python dict literal) and passes the position after it to `accept`; true
-// once one occurrence is accepted. Hand-written: <regex> costs ~6 s of compile time per file that uses it.
+// once one occurrence is accepted. Hand-written: <regex> is slow to compile (docs/dependencies.md).
 template <class Accept>
 bool npy_header_value(const std::string& header, const std::string& key, Accept accept) {
   const std::string quoted = "'" + key + "'";
