@@ -46,16 +46,6 @@ void write_loops(const std::string& path, const LoopSystem& side, const std::str
   });
 }
 
-nlohmann::json matrix(const MatrixXi& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Index i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 int run(const HomeomorphismArgs& args) {
   namespace fs = std::filesystem;
   const std::vector<std::string> inputs = {args.result, args.mesh_a, args.mesh_b};
@@ -135,35 +125,7 @@ int run(const HomeomorphismArgs& args) {
   write_mesh(out("b_refined.obj"), h.cut.b.mesh.surface.V(), h.cut.b.mesh.surface.F());
   write_loops(out("loops_a.txt"), h.cut.a, "A");
   write_loops(out("loops_b.txt"), h.cut.b, "B");
-  nlohmann::json summary;
-  summary["format"] = "homap-homeomorphism";
-  summary["version"] = 1;
-  summary["homology_constraint"] = h.cut.homology_constrained;
-  summary["classes_match"] = h.cut.classes_match;
-  summary["root_a"] = h.cut.a.root;
-  summary["root_b"] = h.cut.b.root;
-  summary["classes_a"] = matrix(h.cut.a.classes);
-  summary["classes_b"] = matrix(h.cut.b.classes);
-  summary["rotation"] = h.cut.a.rotation;
-  summary["boundary_word"] = h.cut.a.boundary_word;
-  summary["vertices_added_a"] = h.cut.a.vertices_added();
-  summary["vertices_added_b"] = h.cut.b.vertices_added();
-  summary["min_area_ratio_a"] = h.embedding_a.min_area_ratio;
-  summary["min_area_ratio_b"] = h.embedding_b.min_area_ratio;
-  summary["smoothing"] = {{"iterations_a", h.smoothing_a.iterations},
-                          {"iterations_b", h.smoothing_b.iterations},
-                          {"stretch_a_before", h.smoothing_a.stretch_before},
-                          {"stretch_a", h.smoothing_a.stretch_after},
-                          {"stretch_b_before", h.smoothing_b.stretch_before},
-                          {"stretch_b", h.smoothing_b.stretch_after},
-                          {"pull_steps", h.pull.steps},
-                          {"pull_residual_before", h.pull.residual_before},
-                          {"pull_residual", h.pull.residual_after}};
-  if (!input_map.empty()) {
-    const MapDistance d = map_distance(b, h.a_to_b, input_map);
-    summary["distance_to_vtpm"] = {{"mean", d.mean}, {"max", d.max}};
-  }
-  summary["seconds"] = {{"cut", h.cut_seconds}, {"embed", h.embed_seconds}, {"locate", h.locate_seconds}};
+  const nlohmann::json summary = homeomorphism_summary(h, b, input_map);
   write_atomically(out("homeomorphism.json"), [&](std::ostream& o) { o << summary.dump(2) << "\n"; });
   write_cycles_obj(exports[0], h.cut.a.mesh.surface, h.cut.a.loops);
   write_cycles_obj(exports[1], h.cut.b.mesh.surface, h.cut.b.loops);

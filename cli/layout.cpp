@@ -56,12 +56,6 @@ void write_polylines(const std::string& path, const LayoutSide& side) {
   });
 }
 
-nlohmann::json columns(const MatrixXi& m) {
-  nlohmann::json cols = nlohmann::json::array();
-  for (Index j = 0; j < m.cols(); ++j) cols.push_back(std::vector<int>(m.col(j).data(), m.col(j).data() + m.rows()));
-  return cols;
-}
-
 int run(const LayoutArgs& args) {
   namespace fs = std::filesystem;
   if (!args.vtpm.empty() && !args.nodes_b.empty())
@@ -115,22 +109,7 @@ int run(const LayoutArgs& args) {
   write_polylines(out("layout_b.obj"), t.b);
   write_paths_ply(out("layout_a.ply"), t.a.mesh.surface, t.a.paths);  // edge k in the report's color k
   write_paths_ply(out("layout_b.ply"), t.b.mesh.surface, t.b.paths);
-  nlohmann::json summary = {{"format", "homap-layout"},
-                            {"version", 1},
-                            {"layout", args.layout},
-                            {"homology_constraint", t.homology_constrained},
-                            {"classes_match", t.classes_match},
-                            {"nodes_a", t.a.nodes},
-                            {"nodes_b", t.b.nodes},
-                            {"tree_edges", t.tree_edges},
-                            {"cycle_edges", t.cycle_edges},
-                            {"cycles", t.cycles},
-                            {"classes_a", columns(t.a.cycle_classes)},
-                            {"classes_b", columns(t.b.cycle_classes)},
-                            {"rotation", t.a.rotation},
-                            {"vertices_added_a", t.a.vertices_added()},
-                            {"vertices_added_b", t.b.vertices_added()},
-                            {"seconds", t.seconds}};
+  const nlohmann::json summary = layout_summary(t, args.layout);
   write_atomically(out("layout.json"), [&](std::ostream& o) { o << summary.dump(2) << "\n"; });
   if (!args.report.empty()) write_report_html(args.report, layout_report(stored.result, a, b, t, summary));
   batch.commit();

@@ -127,6 +127,14 @@ ReportInputs homeomorphism_report(const StoredResult& result, const Surface& a, 
 ReportInputs layout_report(const StoredResult& result, const Surface& a, const Surface& b, const LayoutTransfer& t,
                            const nlohmann::json& summary);
 
+/// homeomorphism.json (docs/homeomorphism.md "Outputs"): roots, classes (rows), rotation, boundary word, vertices
+/// added, embedding quality, smoothing, times; with a non-empty `input_map` (A -> B) also the map's distance to it.
+nlohmann::json homeomorphism_summary(const Homeomorphism& h, const Surface& b,
+                                     const std::vector<SurfacePoint>& input_map = {});
+/// layout.json (docs/layout.md): nodes, tree and cycle edges, cycles, classes (columns), rotation, vertices added;
+/// `layout_source` names the layout (its file).
+nlohmann::json layout_summary(const LayoutTransfer& t, const std::string& layout_source);
+
 /// Checker colors of a refined mesh of a homeomorphism (`a_side`: A's, by its own positions; else B's, by the
 /// positions of its vertices' images on A, refined_vertex_images), with the pattern of homeomorphism_report.
 std::vector<std::array<unsigned char, 3>> homeomorphism_checker_colors(const Surface& a, const Homeomorphism& h,

@@ -10,6 +10,7 @@ Every function validates its inputs and raises ``ValueError`` naming the argumen
 ``RuntimeError``.
 """
 
+import json as _json
 import time as _time
 
 import numpy as _np
@@ -177,7 +178,7 @@ def _preserving_result(VA, FA, VB, FB, result, what):
 
 
 def homeomorphism(VA, FA, VB, FB, result, root_a=None, root_b=None, homology_constraint=True, smooth=0, pull=0,
-                  targets=None):
+                  targets=None, report=None):
     """A bijective map A <-> B with the homology map of ``result`` (as ``homap homeomorphism``,
     docs/homeomorphism.md): compatible cut graphs, both disks embedded on the same 4g-gon, overlaid.
 
@@ -197,6 +198,11 @@ def homeomorphism(VA, FA, VB, FB, result, root_a=None, root_b=None, homology_con
     "Smoothing"); ``pull`` rounds move B's embedding toward ``targets`` = (face_b (nA,), bary (nA, 3)), the input
     map A -> B in the ``infer(vtpm=...)`` form (face -1: none), with a flip-free line search. The dict then also has
     per side ``stretch``, and ``smoothing_iterations`` (A, B), ``pull_steps``, ``pull_residual`` (before, after).
+    ``summary``: what ``homap homeomorphism`` writes to homeomorphism.json (with ``targets``, also the map's
+    distance to them).
+
+    ``report``: a path: also write the HTML report of ``homap homeomorphism --report`` there (cut loops on A and
+    B, A's checkerboard carried to B; docs/report.md).
     """
     a, b, basis_a, basis_b, M = _preserving_result(VA, FA, VB, FB, result, "the homeomorphism")
     ra = -1 if root_a is None else _v.integer(root_a, "root_a", 0)
@@ -215,11 +221,25 @@ def homeomorphism(VA, FA, VB, FB, result, root_a=None, root_b=None, homology_con
         face_b = _v.index_array(face_b, "targets[0] (face_b)", (a.num_vertices,), -1, b.num_faces, "face index of B")
         uv = _v.barycentric(bary, a.num_vertices, "targets[1] (bary)")
         points = (face_b.astype(_np.int32), _np.column_stack([1 - uv[:, 0] - uv[:, 1], uv]))
-    out = _homap.homeomorphism(a, basis_a, b, basis_b, M, ra, rb, bool(homology_constraint), smooth, pull, points)
+    report, result_json = _report_target(report, result)
+    out = _homap.homeomorphism(a, basis_a, b, basis_b, M, ra, rb, bool(homology_constraint), smooth, pull, points,
+                               report, result_json)
     for side in ("a", "b"):
         d = out[side]
         d["loops"] = [_np.array(loop, dtype=_np.int64) for loop in d["loops"]]
+    out["summary"] = _json.loads(out["summary"])
     return out
+
+
+def _report_target(report, result):
+    """(checked report path or None, the result as result.json text for the report's panel)."""
+    if report is None:
+        return None, ""
+    report = _v.path(report, "report")
+    if not hasattr(result, "to_dict"):
+        raise ValueError("report: needs a homap Result (from infer or Result.from_json) for the report's panel")
+    _homap.check_output_path(report, [])  # before the work, as the CLI
+    return report, _json.dumps(result.to_dict())
 
 
 def checker_colors(reference_V, points, cells=12):

@@ -1,6 +1,8 @@
 """Layout transfer (paper Sec. 6.5, Fig. 16; docs/layout.md): a graph on A (nodes at vertices, edges as paths)
 embedded on B with A's cyclic orders at the nodes and every cycle in the class M applied to its class on A."""
 
+import json
+
 import numpy as _np
 
 from . import _homap
@@ -9,7 +11,8 @@ from . import _validate as _v
 __all__ = ["layout"]
 
 
-def layout(VA, FA, VB, FB, result, nodes, edges, paths=None, nodes_b=None, vtpm=None, homology_constraint=True):
+def layout(VA, FA, VB, FB, result, nodes, edges, paths=None, nodes_b=None, vtpm=None, homology_constraint=True,
+           report=None):
     """Embeds a layout of A on B (as ``homap layout``, docs/layout.md).
 
     ``result``: a Result of ``infer`` (or ``Result.from_json``) for these meshes (orientation preserving).
@@ -24,10 +27,12 @@ def layout(VA, FA, VB, FB, result, nodes, edges, paths=None, nodes_b=None, vtpm=
     indices), ``original_face``, ``nodes`` (vertices of the refined mesh), ``paths`` (one int64 vertex array per
     edge), ``rotation`` (per node the edge ends counter-clockwise, +(k+1) where edge k leaves, -(k+1) where it
     arrives), ``cycle_classes`` (2g x c, column j = class of fundamental cycle j), ``vertices_added``; and
-    ``tree_edges``, ``cycle_edges``, ``cycles`` (signed edge codes), ``classes_match``, ``seconds``.
+    ``tree_edges``, ``cycle_edges``, ``cycles`` (signed edge codes), ``classes_match``, ``seconds``; ``summary``:
+    what ``homap layout`` writes to layout.json. ``report``: a path: also write the HTML report of
+    ``homap layout --report`` there (the layout's paths and nodes on A and B; docs/report.md).
     Raises ValueError for bad input (crossing given paths, a node repeated, genus mismatch, ...).
     """
-    from . import _preserving_result  # the package's shared result check (imported late: no cycle)
+    from . import _preserving_result, _report_target  # the package's shared checks (imported late: no cycle)
     a, b, basis_a, basis_b, M = _preserving_result(VA, FA, VB, FB, result, "layout transfer")
     nodes = _v.index_array(nodes, "nodes", (None,), 0, a.num_vertices, "vertex index")
     edges = _v.index_array(edges, "edges", (None, 2), 0, len(nodes), "node index")
@@ -49,10 +54,12 @@ def layout(VA, FA, VB, FB, result, nodes, edges, paths=None, nodes_b=None, vtpm=
         uv_all = _v.barycentric(bary, a.num_vertices, "vtpm bary")
         faces = face[nodes].tolist()
         uv = [tuple(x) for x in uv_all[nodes].tolist()]
+    report, result_json = _report_target(report, result)
     out = _homap.layout(a, basis_a, b, basis_b, M, nodes.tolist(), [tuple(e) for e in edges.tolist()], paths, vb,
-                        faces, uv, bool(homology_constraint))
+                        faces, uv, bool(homology_constraint), report, result_json)
     for side in ("a", "b"):
         d = out[side]
         d["paths"] = [_np.array(p, dtype=_np.int64) for p in d["paths"]]
         d["nodes"] = _np.array(d["nodes"], dtype=_np.int64)
+    out["summary"] = json.loads(out["summary"])
     return out

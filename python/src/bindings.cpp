@@ -208,7 +208,8 @@ PYBIND11_MODULE(_homap, m) {
       "homeomorphism",
       [](const Surface& a, const VertexLoops& basis_a, const Surface& b, const VertexLoops& basis_b,
          const MatrixXi& homology_map, Index root_a, Index root_b, bool constrained, int smooth, int pull,
-         const std::optional<std::pair<VectorXi, MatrixX3d>>& targets) {
+         const std::optional<std::pair<VectorXi, MatrixX3d>>& targets, const std::optional<std::string>& report,
+         const std::string& result_json) {
         HomeomorphismOptions options;
         options.smoothing = smooth;
         options.pull_rounds = pull;
@@ -266,6 +267,11 @@ PYBIND11_MODULE(_homap, m) {
         out["pull_steps"] = h.pull.steps;
         out["pull_residual"] = py::make_tuple(h.pull.residual_before, h.pull.residual_after);
         out["seconds"] = py::make_tuple(h.cut_seconds, h.embed_seconds, h.locate_seconds);
+        const nlohmann::json summary = homeomorphism_summary(h, b, options.targets);
+        if (report)
+          write_report_html(*report, homeomorphism_report(parse_result(parse_json(result_json, "result"), "result", a, b),
+                                                          a, b, h, summary));
+        out["summary"] = summary.dump();
         return out;
       });
 

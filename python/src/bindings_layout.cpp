@@ -5,10 +5,13 @@
 #include <pybind11/stl.h>
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "homap/homology.h"
 #include "homap/layout.h"
+#include "homap/report.h"
+#include "homap/result_format.h"
 
 namespace py = pybind11;
 using namespace homap;
@@ -41,7 +44,8 @@ void bind_layout(py::module_& m) {
       [](const Surface& a, const VertexLoops& basis_a, const Surface& b, const VertexLoops& basis_b,
          const MatrixXi& homology_map, const std::vector<Index>& nodes, const std::vector<std::pair<int, int>>& edges,
          const VertexLoops& paths, const std::vector<Index>& nodes_b, const std::vector<Index>& image_faces,
-         const std::vector<std::pair<double, double>>& image_uv, bool constrained) {
+         const std::vector<std::pair<double, double>>& image_uv, bool constrained,
+         const std::optional<std::string>& report, const std::string& result_json) {
         Layout layout;
         layout.source = "layout";
         layout.nodes = nodes;
@@ -65,9 +69,14 @@ void bind_layout(py::module_& m) {
         out["cycles"] = t.cycles;
         out["classes_match"] = t.classes_match;
         out["seconds"] = t.seconds;
+        const nlohmann::json summary = layout_summary(t, layout.source);
+        if (report)
+          write_report_html(*report,
+                            layout_report(parse_result(parse_json(result_json, "result"), "result", a, b), a, b, t, summary));
+        out["summary"] = summary.dump();
         return out;
       },
       py::arg("a"), py::arg("basis_a"), py::arg("b"), py::arg("basis_b"), py::arg("homology_map"), py::arg("nodes"),
       py::arg("edges"), py::arg("paths"), py::arg("nodes_b"), py::arg("image_faces"), py::arg("image_uv"),
-      py::arg("homology_constraint"));
+      py::arg("homology_constraint"), py::arg("report"), py::arg("result_json"));
 }

@@ -1,4 +1,6 @@
 """homap.homeomorphism: arrays, the produced map re-infers M, the plain construction's flag, bad input."""
+import json
+
 import numpy as np
 import pytest
 
@@ -85,3 +87,37 @@ def test_smooth_and_pull(pair):
         homap.homeomorphism(V, F, W, F, result, pull=2)
     with pytest.raises(ValueError, match="targets"):
         homap.homeomorphism(V, F, W, F, result, pull=2, targets=(face[:-1], corner[:-1]))
+
+
+def report_meta(path):
+    html = path.read_text()
+    assert html.startswith("<!DOCTYPE html>")
+    return json.loads(html.split('id="homap-meta">', 1)[1].split("</script>", 1)[0].replace("<\\/", "</"))
+
+
+def test_report_and_summary(pair, tmp_path):
+    V, F, W, result = pair
+    h = homap.homeomorphism(V, F, W, F, result, report=tmp_path / "h.html")
+    s = h["summary"]
+    assert s["format"] == "homap-homeomorphism" and s["root_a"] == h["a"]["root"] and s["root_b"] == h["b"]["root"]
+    assert np.array_equal(np.array(s["classes_b"]), h["b"]["classes"]), "homeomorphism.json stores rows"
+    assert s["vertices_added_b"] == h["b"]["vertices_added"] and "distance_to_vtpm" not in s
+    meta = report_meta(tmp_path / "h.html")
+    assert meta["result"]["homology_map"] == np.asarray(result.homology_map).tolist()
+    (cuts,) = meta["curves"]
+    for side in ("a", "b"):
+        assert cuts[side]["lengths"] == [len(loop) for loop in h[side]["loops"]]
+    assert meta["texture"]["kind"] == "checker"
+    assert meta["sections"] == [{"title": "Homeomorphism", "values": s}]
+    # With the input map as targets the summary also says how far the homeomorphism is from it.
+    t = homap.homeomorphism(V, F, W, F, result, targets=h["a_to_b"])
+    assert t["summary"]["distance_to_vtpm"]["max"] < 1e-9 * np.linalg.norm(W.max(0) - W.min(0))
+
+
+def test_report_path_is_checked_before_the_work(pair, tmp_path):
+    V, F, W, result = pair
+    with pytest.raises(ValueError, match="does not exist"):
+        homap.homeomorphism(V, F, W, F, result, report=tmp_path / "no" / "h.html")
+    with pytest.raises(ValueError, match="report: expected a file path"):
+        homap.homeomorphism(V, F, W, F, result, report=3)
+    assert not list(tmp_path.iterdir())

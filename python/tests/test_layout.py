@@ -1,4 +1,5 @@
 """homap.layout: arrays, B's cycle classes are M times A's (identity and a handle twist), bad input."""
+import json
 import types
 
 import numpy as np
@@ -108,3 +109,24 @@ def test_bad_input(pair):
     T, G = homap.generate(1, 1000)
     with pytest.raises(ValueError, match="genus"):
         homap.layout(V, F, T, G, result, nodes, edges, paths)
+
+
+def test_report_and_summary(pair, tmp_path):
+    V, F, W, result = pair
+    nodes, edges, paths = loop_layout(V, result.basis_a[1])
+    out = homap.layout(V, F, W, F, result, nodes, edges, paths, nodes_b=nodes, report=tmp_path / "layout.html")
+    s = out["summary"]
+    assert s["format"] == "homap-layout" and s["nodes_b"] == out["b"]["nodes"].tolist()
+    assert np.array_equal(np.array(s["classes_b"]).T, out["b"]["cycle_classes"]), "layout.json stores columns"
+    html = (tmp_path / "layout.html").read_text()
+    meta = json.loads(html.split('id="homap-meta">', 1)[1].split("</script>", 1)[0].replace("<\\/", "</"))
+    (layout_curves,) = meta["curves"]
+    assert not layout_curves["closed"]
+    for side in ("a", "b"):
+        assert layout_curves[side]["lengths"] == [len(p) for p in out[side]["paths"]]
+    assert meta["sections"] == [{"title": "Layout", "values": s}]
+    with pytest.raises(ValueError, match="does not exist"):
+        homap.layout(V, F, W, F, result, nodes, edges, paths, report=tmp_path / "no" / "layout.html")
+    with pytest.raises(ValueError, match="report: needs a homap Result"):
+        homap.layout(V, F, W, F, twisted(result, 0), nodes, edges, paths, report=tmp_path / "t.html")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["layout.html"]

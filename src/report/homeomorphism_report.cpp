@@ -3,21 +3,10 @@
 #include <filesystem>
 
 #include "homap/report.h"
+#include "report/overlays.h"
 
 namespace homap {
 namespace {
-
-/// Loops on a refined mesh as curves on the original surface (every refined vertex lies on an original face).
-ReportCurveSide loops_on_original(const LoopSystem& side) {
-  ReportCurveSide out;
-  for (const auto& loop : side.loops) {
-    std::vector<SurfacePoint> curve;
-    for (Index v : loop) curve.push_back(side.mesh.original_point_of_vertex(v));
-    out.curves.push_back(std::move(curve));
-  }
-  out.marks.push_back(side.mesh.original_point_of_vertex(side.root));
-  return out;
-}
 
 MatrixX3d positions_on(const Surface& s, const std::vector<SurfacePoint>& points) {
   MatrixX3d p(Index(points.size()), 3);
@@ -33,8 +22,9 @@ ReportInputs homeomorphism_report(const StoredResult& result, const Surface& a, 
   const auto file_name = [](const Surface& s) { return std::filesystem::path(s.source()).filename().string(); };
   in.title = "homap homeomorphism: " + file_name(a) + " \u2192 " + file_name(b);
   in.cycles_visible = false;  // the cut loops use the same palette
-  in.curves.push_back({"cut loops (loop k: color k on A and B)", true, loops_on_original(h.cut.a),
-                       loops_on_original(h.cut.b)});
+  in.curves.push_back({"cut loops (loop k: color k on A and B)", true,
+                       report_detail::curves_on_original(h.cut.a.mesh, h.cut.a.loops, {h.cut.a.root}),
+                       report_detail::curves_on_original(h.cut.b.mesh, h.cut.b.loops, {h.cut.b.root})});
   in.texture.name = "checkerboard on A, carried to B by b_to_a";
   in.texture.pattern = checker_pattern(a.V());
   in.texture.coords_a = a.V();

@@ -3,23 +3,9 @@
 #include <filesystem>
 
 #include "homap/report.h"
+#include "report/overlays.h"
 
 namespace homap {
-namespace {
-
-/// A side's paths as open curves on the original surface (every refined vertex lies on an original face).
-ReportCurveSide layout_paths_on_original(const LayoutSide& side) {
-  ReportCurveSide out;
-  for (const auto& path : side.paths) {
-    std::vector<SurfacePoint> curve;
-    for (Index v : path) curve.push_back(side.mesh.original_point_of_vertex(v));
-    out.curves.push_back(std::move(curve));
-  }
-  for (Index v : side.nodes) out.marks.push_back(side.mesh.original_point_of_vertex(v));
-  return out;
-}
-
-}  // namespace
 
 ReportInputs layout_report(const StoredResult& result, const Surface& a, const Surface& b, const LayoutTransfer& t,
                            const nlohmann::json& summary) {
@@ -28,7 +14,8 @@ ReportInputs layout_report(const StoredResult& result, const Surface& a, const S
   in.title = "homap layout: " + file_name(a) + " \u2192 " + file_name(b);
   in.cycles_visible = false;  // the layout's edges use the same palette
   in.curves.push_back({"layout edges (edge k: color k on A and B; nodes marked)", false,
-                       layout_paths_on_original(t.a), layout_paths_on_original(t.b)});
+                       report_detail::curves_on_original(t.a.mesh, t.a.paths, t.a.nodes),
+                       report_detail::curves_on_original(t.b.mesh, t.b.paths, t.b.nodes)});
   in.sections.emplace_back("Layout", summary);
   return in;
 }

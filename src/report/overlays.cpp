@@ -208,5 +208,18 @@ void add_overlays_meta(const ReportInputs& in, json& meta, Blobs& blobs) {
   }
 }
 
+ReportCurveSide curves_on_original(const RefinedSurface& mesh, const std::vector<std::vector<Index>>& curves,
+                                   const std::vector<Index>& marks) {
+  ReportCurveSide out;
+  for (const auto& sequence : curves) {
+    std::vector<SurfacePoint> curve;
+    curve.reserve(sequence.size());
+    for (Index v : sequence) curve.push_back(mesh.original_point_of_vertex(v));
+    out.curves.push_back(std::move(curve));
+  }
+  for (Index v : marks) out.marks.push_back(mesh.original_point_of_vertex(v));
+  return out;
+}
+
 }  // namespace report_detail
 }  // namespace homap

@@ -3,6 +3,7 @@
 // curve and marked points), a carried checker texture, and extra panel sections (docs/report.md).
 #include <nlohmann/json.hpp>
 
+#include "homap/cut_graph.h"
 #include "homap/report.h"
 #include "report/blobs.h"
 
@@ -14,5 +15,10 @@ void validate_overlays(const ReportInputs& in);
 int curve_palette_size(const ReportInputs& in);
 /// Adds the keys "curves", "texture", "cycles_visible", "sections" to `meta`, each only when present.
 void add_overlays_meta(const ReportInputs& in, nlohmann::json& meta, Blobs& blobs);
+
+/// Vertex sequences and marked vertices of a refined mesh as curves on its original surface (every refined
+/// vertex lies on an original face).
+ReportCurveSide curves_on_original(const RefinedSurface& mesh, const std::vector<std::vector<Index>>& curves,
+                                   const std::vector<Index>& marks);
 
 }  // namespace homap::report_detail
