@@ -10,8 +10,15 @@ samples: the spread of |mean s| of unrelated phases). Beyond the noise at which 
 samples cannot tell its class from a neighbour's, whatever the transport does; the answer there is the
 constraint's completion, right only when the truth is the simplest compatible class.
 
+--reference harmonic (default) compares with B's harmonic potentials z_m, which only fits a map close to isometric:
+the image of a far-from-isometric map (pretzel -> three hole) winds with an exact part, so even clean samples
+resolve few columns. --reference transported compares instead with the clean dense map's own transported field
+ẑ_j (the least-squares fit of all correspondences at the smoothness the clean inference chose, normalized), and
+its rivals with ẑ_j · z_{B,k}^{±1}: a matched filter that also knows the map's exact part (no "class 0" rival
+then, it has no such field). It also prints K(true), the mean coherence of the samples with ẑ_j.
+
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/noise_coherence.py [--seeds 3] [--pairs SUBSTR,...]
-       [--data ../shared/data/reference]
+       [--data ../shared/data/reference] [--reference harmonic|transported]
 """
 import argparse
 import pathlib
@@ -19,6 +26,7 @@ import pathlib
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.csgraph as csgraph
+import scipy.sparse.linalg as spla
 from scipy.spatial import cKDTree
 
 import homap
@@ -72,11 +80,27 @@ def nearest_vertex_samples(VA, FA, VB, FB):
     return (*vertex_points(VA, FA, np.arange(len(VA))), *vertex_points(VB, FB, nearest))
 
 
+def transported_field(VA, FA, VB, FB, za, samples, smoothness):
+    """The clean map's transported fields on B (docs/transport.md): argmin Σ_i |z(p_b,i) − z_A(p_a,i)|² +
+    w zᴴ L M̃⁻¹ L z with M̃ the lumped mass scaled to mean 1, normalized to unit modulus."""
+    fa, ba, fb, bb = samples
+    n = len(VB)
+    P = sp.csr_matrix((bb.ravel(), (np.repeat(np.arange(len(fb)), 3), FB[fb].ravel())), shape=(len(fb), n))
+    L = sp.csc_matrix(homap.cotan_laplacian(VB, FB))
+    m = homap.lumped_mass(VB, FB)
+    K = (P.T @ P + smoothness * (L @ sp.diags(m.mean() / m) @ L)).tocsc()
+    lu = spla.splu(K)
+    rhs = P.T @ at(FA, za, fa, ba)
+    z = lu.solve(np.ascontiguousarray(rhs.real)) + 1j * lu.solve(np.ascontiguousarray(rhs.imag))
+    return z / np.maximum(np.abs(z), 1e-300)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--pairs", default="")
     ap.add_argument("--data", default=str(pathlib.Path(__file__).resolve().parents[2] / "shared/data/reference"))
+    ap.add_argument("--reference", choices=("harmonic", "transported"), default="harmonic")
     args = ap.parse_args()
     d = pathlib.Path(args.data)
     if not d.exists():
@@ -99,13 +123,29 @@ def main():
         truth = result.cohomology_map
         za, zb = potentials(VA, FA, result.basis_a), potentials(VB, FB, result.basis_b)
         n = truth.shape[0]
+        if args.reference == "transported":
+            # Every correspondence of the dense map (the vertices of A; komainu: the nearest-vertex samples).
+            clean = source["samples"] if vtpm is None else homap.degrade(
+                VA, FA, VB, FB, n=len(VA), **source)
+            zt = transported_field(VA, FA, VB, FB, za, clean, result.map["smoothness"])
         for noise in LEVELS:
             margins = np.zeros((args.seeds, n))
+            coherence_true = np.zeros((args.seeds, n))
             for seed in range(args.seeds):
                 fa, ba, fb, bb = homap.degrade(VA, FA, VB, FB, noise=noise, seed=seed, **source)
                 sa, sb = at(FA, za, fa, ba), at(FB, zb, fb, bb)
                 sa, sb = sa / np.abs(sa), sb / np.abs(sb)
                 floor = 3 / np.sqrt(len(fa))
+                if args.reference == "transported":
+                    st = at(FB, zt, fb, bb)
+                    st /= np.maximum(np.abs(st), 1e-300)
+                    for j in range(n):
+                        base = sa[:, j] * np.conj(st[:, j])
+                        true = abs(np.mean(base))
+                        rivals = [abs(np.mean(base * sb[:, k] ** -s)) for k in range(n) for s in (1, -1)]
+                        margins[seed, j] = (true - max(rivals)) / floor
+                        coherence_true[seed, j] = true
+                    continue
                 for j in range(n):
                     def coherence(m):
                         return abs(np.mean(sa[:, j] * np.conj(np.prod(sb ** m[None, :], axis=1))))
@@ -118,8 +158,11 @@ def main():
                             rivals.append(coherence(m))
                     margins[seed, j] = (true - max(rivals)) / floor
             worst = margins.min(axis=0)
+            extra = ""
+            if args.reference == "transported":
+                extra = "   K(true) " + " ".join(f"{x:4.2f}" for x in coherence_true.mean(axis=0))
             print(f"{name:26s} {noise:4.2f}  " + " ".join(f"{x:6.1f}" for x in worst) +
-                  f"   resolved {int((worst >= 1).sum())}/{n}", flush=True)
+                  f"   resolved {int((worst >= 1).sum())}/{n}" + extra, flush=True)
 
 
 if __name__ == "__main__":
