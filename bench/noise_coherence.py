@@ -107,7 +107,8 @@ def main():
         print(f"skipped: no reference data at {d}")
         return
     wanted = [s for s in args.pairs.split(",") if s]
-    print("pair, noise: per column j, K(true) − max K(neighbour or 0), in units of 3/√N (< 1: not resolved);"
+    rivals = "neighbour or 0" if args.reference == "harmonic" else "neighbour"
+    print(f"pair, noise: per column j, K(true) − max K({rivals}), in units of 3/√N (< 1: not resolved);"
           " then the resolved column count")
     for name, fa_name, fb_name, vtpm in PAIRS:
         if wanted and not any(w in name for w in wanted):
