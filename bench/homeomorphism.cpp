@@ -1,14 +1,18 @@
 // Compatible cut graphs + homeomorphism A <-> B (docs/homeomorphism.md). Plain program:
-//   bench_homeomorphism [--runs N] [--only SUBSTRING]   (--only: the cases whose name contains SUBSTRING)
+//   bench_homeomorphism [--runs N] [--only SUBSTRING] [--dump DIR]   (--only: the cases whose name contains
+//   SUBSTRING; --dump: per case DIR/<case>.txt with the loops' lengths, classes and boundary words and both maps'
+//   points in space, to compare two builds' outputs)
 // For each case: M is inferred first (not timed), then homeomorphism() is timed (wall clock, median of N runs;
 // the stage split is from the median run; CPU s = process CPU time, median). Prints one Markdown table row per case, with the vertices the
 // refinement added on each side.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -26,6 +30,41 @@ using namespace homap;
 using test::deformed;
 
 std::string only;  // --only: run the cases whose name contains this
+std::string dump;  // --dump: directory for the per-case outputs
+
+void write_dump(const std::string& name, const Surface& a, const Surface& b, const Homeomorphism& h) {
+  std::string file = name;
+  for (char& c : file)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  std::ofstream out(dump + "/" + file + ".txt");
+  out.precision(17);
+  for (const LoopSystem* side : {&h.cut.a, &h.cut.b}) {
+    const Surface& s = side->mesh.surface;
+    out << "side vertices " << s.num_vertices() << " faces " << s.num_faces() << " root " << side->root << "\n";
+    for (std::size_t k = 0; k < side->loops.size(); ++k) {
+      const auto& loop = side->loops[k];
+      double length = 0;
+      for (std::size_t i = 0; i < loop.size(); ++i)
+        length += (s.position(loop[i]) - s.position(loop[(i + 1) % loop.size()])).norm();
+      out << "loop " << k << " vertices " << loop.size() << " length " << length << " class "
+          << side->classes.col(Index(k)).transpose() << "\n";
+    }
+    out << "word";
+    for (int c : side->boundary_word) out << ' ' << c;
+    out << "\n";
+  }
+  auto points = [&](const Surface& s, const std::vector<SurfacePoint>& map) {
+    for (const SurfacePoint& p : map) {
+      const Eigen::Vector3d x = (1 - p.u - p.v) * s.position(s.F()(p.face, 0)) + p.u * s.position(s.F()(p.face, 1)) +
+                                p.v * s.position(s.F()(p.face, 2));
+      out << x.transpose() << "\n";
+    }
+  };
+  out << "a_to_b\n";
+  points(b, h.a_to_b);
+  out << "b_to_a\n";
+  points(a, h.b_to_a);
+}
 
 bool selected(const std::string& name) { return name.find(only) != std::string::npos; }
 
@@ -45,6 +84,7 @@ void run_case(const std::string& name, const Surface& a, const HomologyBasis& ba
   std::sort(results.begin(), results.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   std::sort(cpu.begin(), cpu.end());
   const auto& [seconds, h] = results[results.size() / 2];
+  if (!dump.empty()) write_dump(name, a, b, h);
   std::printf("| %s | %d | %d / %d | %.3f | %.3f | %.3f | %.3f | %.3f | %d / %d | %.1e / %.1e |\n", name.c_str(),
               a.genus(), a.num_vertices(), b.num_vertices(), h.cut_seconds, h.embed_seconds, h.locate_seconds, seconds,
               cpu[cpu.size() / 2],
@@ -71,6 +111,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    else if (!std::strcmp(argv[i], "--dump") && i + 1 < argc) dump = argv[++i];
   std::printf("| case | g | vertices A / B | cut graphs s | embeddings s | overlay s | total s | CPU s | added A / B | min area A / B |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   try {

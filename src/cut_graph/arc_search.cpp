@@ -63,9 +63,9 @@ RowMajorXi quotient_map(const std::vector<Eigen::VectorXi>& vectors, int n) {
 
 }  // namespace
 
-std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
-  const Surface& s = m.surface();
-  const int n = int(m.eta.cols());
+std::optional<ArcResult> shortest_arc(const WorkMesh& m, const ArcQuery& q) {
+  const WorkMesh& s = m;
+  const int n = m.width();
   // A* bound: the straight-line distance to the root (consistent; no Dijkstra over the whole surface per search).
   std::vector<double> to_root(s.num_vertices());
   for (Index v = 0; v < s.num_vertices(); ++v) to_root[v] = (s.position(v) - s.position(q.root)).norm();
@@ -79,13 +79,13 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
     const RowMajorXi quotient = quotient_map(q.independent_of, n);
     projected = RowMajorXi::Zero(s.num_edges(), quotient.rows());
     for (Index e = 0; e < s.num_edges(); ++e)
-      if (!m.eta.row(e).isZero()) projected.row(e) = (quotient * m.eta.row(e).transpose()).transpose();
+      if (!m.eta_zero(e)) projected.row(e) = (quotient * Eigen::Map<const Eigen::VectorXi>(m.eta(e), n)).transpose();
   }
-  const RowMajorXi& eta = q.free_class ? projected : m.eta;
-  const int width = int(eta.cols());
+  const int width = q.free_class ? int(projected.cols()) : n;
+  auto eta = [&](Index e) { return q.free_class ? projected.row(e).data() : m.eta(e); };
   std::vector<char> edge_active(s.num_edges(), 0);
-  std::vector<double> length(s.num_edges());
-  for (Index e = 0; e < s.num_edges(); ++e) edge_active[e] = !eta.row(e).isZero(), length[e] = s.edge_length(e);
+  for (Index e = 0; e < s.num_edges(); ++e)
+    edge_active[e] = q.free_class ? !projected.row(e).isZero() : !m.eta_zero(e);
 
   const Eigen::VectorXi goal = q.free_class ? Eigen::VectorXi(Eigen::VectorXi::Zero(width)) : q.target;
   detail::PeriodTable periods(width, goal);
@@ -145,7 +145,7 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
   auto periods_after = [&](int p, Index h) {
     const Index e = s.edge(h);
     if (!edge_active[e]) return p;
-    return periods.step_dense(p, e, s.sign(h), eta.row(e).data());
+    return periods.step_dense(p, e, s.sign(h), eta(e));
   };
 
   for (std::size_t i = 0; i < q.out_spokes.size(); ++i) {
@@ -175,11 +175,11 @@ std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& q) {
         if (may_return[v] && parent[id] >= 0 && (!labelled || may_return[v] - 1 != label[id])) {
           const int closed = periods_after(p, h);
           const bool ok = accept(closed);
-          const double total = d + length[s.edge(h)];
+          const double total = d + s.edge_length(s.edge(h));
           if (ok && total < best) best = total, best_state = id;
         }
       } else if (!q.blocked[w] && !(q.simple && on_arc[w] == id)) {
-        reach(w, periods_after(p, h), d + length[s.edge(h)], id, label[id]);
+        reach(w, periods_after(p, h), d + s.edge_length(s.edge(h)), id, label[id]);
       }
       h = s.next_around(h);
     } while (h != h0);

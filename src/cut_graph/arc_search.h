@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cut_graph/period_mesh.h"
+#include "cut_graph/work_mesh.h"
 
 namespace homap::cut_detail {
 
@@ -45,6 +46,6 @@ struct ArcResult {
 /// With `simple`, the shortest vertex-simple such loop found by the bounded multi-label search (a label-setting
 /// search with at most paths_per_state arcs per state: exact when that bound is never hit, a heuristic otherwise;
 /// the result is always simple).
-std::optional<ArcResult> shortest_arc(const PeriodMesh& m, const ArcQuery& query);
+std::optional<ArcResult> shortest_arc(const WorkMesh& m, const ArcQuery& query);
 
 }  // namespace homap::cut_detail

@@ -19,9 +19,14 @@ constexpr int kReorderings = 6;
 /// Checks one side's loops (simple, meeting only at the root), cuts it and reads the boundary word.
 LoopSystem finish_side(Side& side, const PeriodCochains& cochains) {
   cut_detail::split_chords(side);  // no chord in the disk: the embedding needs none (docs/homeomorphism.md)
-  const Surface& s = side.pm.surface();
-  const std::string what = fmt::format("cut graph on {} ({})", side.name, s.source());
   const int n = int(side.loops.size());
+  MatrixXi classes(n, n);
+  for (int k = 0; k < n; ++k)
+    classes.col(k) = cochains.class_of_periods(cut_detail::loop_periods(side.pm, side.loops[k]));
+  std::vector<int> rotation = cut_detail::root_rotation(side);
+  RefinedSurface mesh = side.pm.refined_surface();
+  const Surface& s = mesh.surface;
+  const std::string what = fmt::format("cut graph on {} ({})", side.name, s.source());
   std::vector<int> owner(s.num_vertices(), -1);
   for (int k = 0; k < n; ++k)
     for (std::size_t i = 1; i < side.loops[k].size(); ++i) {
@@ -30,23 +35,23 @@ LoopSystem finish_side(Side& side, const PeriodCochains& cochains) {
         throw NumericalError(fmt::format("{}: loops {} and {} share vertex {}", what, owner[v], k, v));
       owner[v] = k;
     }
-  MatrixXi classes(n, n);
-  for (int k = 0; k < n; ++k)
-    classes.col(k) = cochains.class_of_periods(cut_detail::loop_periods(side.pm, side.loops[k]));
-  const CutDisk disk = cut_along(s, cut_detail::cut_edges(side));
-  if (disk.euler_characteristic != 1 || disk.boundary_loops != 1)
-    throw NumericalError(fmt::format("{}: cutting along the loops gives χ = {} and {} boundary loops, not a disk",
-                                     what, disk.euler_characteristic, disk.boundary_loops));
-  // Side codes of the loops' halfedges, then the boundary split at the root's copies.
+  // Side codes of the loops' halfedges (and the cut), then the boundary split at the root's copies.
   std::vector<int> code(s.num_halfedges(), 0);
+  std::vector<char> cut(s.num_edges(), 0);
   for (int k = 0; k < n; ++k) {
     const auto& loop = side.loops[k];
     for (std::size_t i = 0; i < loop.size(); ++i) {
       const Index h = s.find_halfedge(loop[i], loop[(i + 1) % loop.size()]);
+      if (h < 0) throw NumericalError("cut graph: a loop uses a pair of vertices that is not an edge");
       code[h] = k + 1;
       code[s.opposite(h)] = -(k + 1);
+      cut[s.edge(h)] = 1;
     }
   }
+  const CutDisk disk = cut_along(s, cut);
+  if (disk.euler_characteristic != 1 || disk.boundary_loops != 1)
+    throw NumericalError(fmt::format("{}: cutting along the loops gives χ = {} and {} boundary loops, not a disk",
+                                     what, disk.euler_characteristic, disk.boundary_loops));
   std::vector<int> word;
   const std::size_t m = disk.boundary.size();
   std::size_t start = 0;
@@ -62,8 +67,7 @@ LoopSystem finish_side(Side& side, const PeriodCochains& cochains) {
   if (first == word.end() || int(word.size()) != 2 * n)
     throw NumericalError(fmt::format("{}: the cut disk's boundary has {} sides, expected {}", what, word.size(), 2 * n));
   std::rotate(word.begin(), first, word.end());
-  std::vector<int> rotation = cut_detail::root_rotation(side);
-  return LoopSystem{std::move(side.pm.mesh), side.root, side.loops, std::move(classes), std::move(rotation),
+  return LoopSystem{std::move(mesh), side.root, side.loops, std::move(classes), std::move(rotation),
                     std::move(word)};
 }
 
@@ -105,7 +109,7 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
   const PeriodCochains cochains_a = period_cochains(a, basis_a), cochains_b = period_cochains(b, basis_b);
   // A: the greedy system (each loop the shortest whose class is independent of the earlier ones, crossing an
   // earlier one), so that on B every loop's two ends fall into different sectors.
-  Side side_a{cut_detail::period_mesh(a, cochains_a), root_a, {}, {}, "A"};
+  Side side_a{cut_detail::WorkMesh(a, cochains_a), root_a, {}, {}, "A"};
   for (int k = 0; k < 2 * g; ++k) {
     try {
       cut_detail::add_loop(side_a, {}, options.max_states);
@@ -116,12 +120,12 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
     }
   }
   LoopSystem system_a = finish_side(side_a, cochains_a);
-  Side side_b{cut_detail::period_mesh(b, cochains_b), root_b, {}, {}, "B"};
+  Side side_b{cut_detail::WorkMesh(b, cochains_b), root_b, {}, {}, "B"};
   // B's loops are placed in A's order where possible. A loop whose shortest representative cannot be made
   // simple on the current cut surface is deferred, and the next one tried: the later cut surface is more
   // constrained, which often leaves only simple routes. When no remaining loop can be placed, B starts over with
   // the loops in another order (a few fixed shuffles).
-  const Side fresh_b = side_b;
+  side_b.pm.begin_trial();  // each order starts from the unrefined B
   std::string failures;
   bool complete = false;
   std::mt19937 shuffle(17);
@@ -132,7 +136,8 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
     const int round = attempt % (kReorderings + 1);
     const bool simple_search = attempt > kReorderings;
     if (round == 0) shuffle.seed(17);
-    side_b = fresh_b;
+    if (attempt > 0) side_b.pm.rollback(), side_b.pm.begin_trial();
+    side_b.loops.clear(), side_b.labels.clear();
     std::vector<int> placed, pending(2 * g);
     std::iota(pending.begin(), pending.end(), 0);
     if (round > 0) std::shuffle(pending.begin(), pending.end(), shuffle);
@@ -160,6 +165,7 @@ CompatibleCutGraphs compatible_cut_graphs(const Surface& a, const HomologyBasis&
     }
     complete = pending.empty();
   }
+  side_b.pm.commit();
   if (!complete)
     throw NumericalError(fmt::format("cut graph on B ({}): the loops cannot all be placed as simple loops (A's order "
                                      "and {} other orders tried, with and without the simple search); in A's order "

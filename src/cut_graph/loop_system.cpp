@@ -25,7 +25,7 @@ struct Star {
 };
 
 Star root_star(const Side& side) {
-  const Surface& s = side.pm.surface();
+  const WorkMesh& s = side.pm;
   Star star;
   const Index h0 = s.vertex_halfedge(side.root);
   Index h = h0;
@@ -70,7 +70,7 @@ bool is_simple(const ArcResult& arc, Index num_vertices) {
 }  // namespace
 
 std::vector<char> cut_vertices(const Side& side) {
-  std::vector<char> on(side.pm.surface().num_vertices(), 0);
+  std::vector<char> on(side.pm.num_vertices(), 0);
   on[side.root] = 1;
   for (const auto& loop : side.loops)
     for (Index v : loop) on[v] = 1;
@@ -78,7 +78,7 @@ std::vector<char> cut_vertices(const Side& side) {
 }
 
 std::vector<char> cut_edges(const Side& side) {
-  const Surface& s = side.pm.surface();
+  const WorkMesh& s = side.pm;
   std::vector<char> cut(s.num_edges(), 0);
   for (const auto& loop : side.loops)
     for (std::size_t i = 0; i < loop.size(); ++i) {
@@ -93,12 +93,12 @@ namespace {
 
 /// The chords of the cut surface (edges off the loops with both ends on them); empty when there are none.
 std::vector<char> chords(const Side& side) {
-  const Surface& s = side.pm.surface();
+  const WorkMesh& s = side.pm;
   const std::vector<char> on = cut_vertices(side), cut = cut_edges(side);
   std::vector<char> split(s.num_edges(), 0);
   bool any = false;
   for (Index e = 0; e < s.num_edges(); ++e) {
-    split[e] = !cut[e] && on[s.E()(e, 0)] && on[s.E()(e, 1)];
+    split[e] = !cut[e] && on[s.edge_vertex(e, 0)] && on[s.edge_vertex(e, 1)];
     any = any || split[e];
   }
   if (!any) split.clear();
@@ -109,7 +109,7 @@ std::vector<char> chords(const Side& side) {
 
 void split_chords(Side& side) {
   const std::vector<char> split = chords(side);
-  if (!split.empty()) side.pm = split_edges(side.pm, split);
+  if (!split.empty()) side.pm.split_edges(split);
 }
 
 std::vector<int> root_rotation(const Side& side) {
@@ -163,7 +163,7 @@ void grow_loop(Side& side, const LoopRequest& request, std::size_t max_states, R
   // loop system so that B needs much more refinement; docs/homeomorphism.md has the measurement.)
   const std::size_t need = 2;
   auto short_sectors = [&](std::vector<char>& split) {
-    const Surface& s = side.pm.surface();
+    const WorkMesh& s = side.pm;
     const Star star = root_star(side);
     bool any = false;
     for (int c : star.code) {
@@ -171,7 +171,7 @@ void grow_loop(Side& side, const LoopRequest& request, std::size_t max_states, R
         const std::size_t i = std::size_t(std::find(star.code.begin(), star.code.end(), c) - star.code.begin());
         const Index h = s.find_halfedge(side.root, star.spokes[i]);
         if (split.empty()) split.assign(s.num_edges(), 0);
-        split[s.edge(Surface::next(h))] = 1;  // the edge from this end's spoke to the next spoke
+        split[s.edge(WorkMesh::next(h))] = 1;  // the edge from this end's spoke to the next spoke
         any = true;
       }
     }
@@ -185,9 +185,9 @@ void grow_loop(Side& side, const LoopRequest& request, std::size_t max_states, R
   // coarse for two parallel paths), or turns the short way round through one vertex. Repairs: see
   // LoopRequest::simple_search. (Avoiding the touching vertices fails for a loop that retraces a whole turn:
   // they form a closed wall that separates the cut surface.)
-  std::vector<char> avoided(side.pm.surface().num_vertices(), 0);
+  std::vector<char> avoided(side.pm.num_vertices(), 0);
   for (int attempt = 0;; ++attempt) {
-    const Surface& s = side.pm.surface();
+    const WorkMesh& s = side.pm;
     const Star star = root_star(side);
     ArcQuery q;
     q.root = side.root;
@@ -280,19 +280,15 @@ void grow_loop(Side& side, const LoopRequest& request, std::size_t max_states, R
 }  // namespace
 
 void add_loop(Side& side, const LoopRequest& request, std::size_t max_states) {
-  // Strong guarantee without copying the mesh: the first split keeps the side's mesh, restored on failure.
-  std::optional<PeriodMesh> before;
-  auto refine = [&](const std::vector<char>& split) {
-    PeriodMesh refined = split_edges(side.pm, split);
-    if (!before) before = std::move(side.pm);
-    side.pm = std::move(refined);
-  };
+  // Strong guarantee: a failed attempt undoes its refinements.
+  side.pm.begin_trial();
   try {
-    grow_loop(side, request, max_states, refine);
+    grow_loop(side, request, max_states, [&](const std::vector<char>& split) { side.pm.split_edges(split); });
   } catch (...) {
-    if (before) side.pm = std::move(*before);
+    side.pm.rollback();
     throw;
   }
+  side.pm.commit();
 }
 
 }  // namespace homap::cut_detail

@@ -4,12 +4,12 @@
 #include <string>
 #include <vector>
 
-#include "cut_graph/period_mesh.h"
+#include "cut_graph/work_mesh.h"
 
 namespace homap::cut_detail {
 
 struct Side {
-  PeriodMesh pm;
+  WorkMesh pm;
   Index root = -1;
   std::vector<std::vector<Index>> loops;  ///< closed vertex sequences starting at the root
   std::vector<int> labels;                ///< loop i's label in rotation codes (empty: i)
