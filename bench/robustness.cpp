@@ -6,8 +6,9 @@
 //
 // Usage: bench_robustness [--quick] [--seeds N] [--pairs SUBSTR[,SUBSTR...]] [--kinds noise,outliers,sparsity]
 //                         [--samples N] [--workers N] [--csv FILE] [--data DIR] [--smoothness auto|W]
-//                         [--no-consensus] [--modulus-weights] [--no-resample] [--example DIR]
-// --quick: 3 seeds and every other level (for development). Default data: ../shared/data/reference.
+//                         [--no-consensus] [--modulus-weights] [--no-resample] [--example DIR] [--columns FILE]
+// --columns FILE: one row per run and column of the answer (fit, agreement, support, where the target lies along
+// the column's one constraint-preserving move; docs/confidence.md). --quick: 3 seeds and every other level (for development). Default data: ../shared/data/reference.
 // The paper's transport: --smoothness 0.001 --no-consensus.
 #include <algorithm>
 #include <atomic>
@@ -93,7 +94,7 @@ struct Args {
   Index samples = 2400;
   std::vector<std::string> pairs;
   std::vector<Kind> kinds = {Kind::Noise, Kind::Outliers, Kind::Sparsity};
-  std::string csv, data = HOMAP_SHARED_DATA "/reference", example;
+  std::string csv, columns, data = HOMAP_SHARED_DATA "/reference", example;
   TransportOptions transport;
   bool resample = true, modulus_weights = false;
 };
@@ -130,6 +131,8 @@ Args parse(int argc, char** argv) {
         a.kinds.push_back(x == "noise" ? Kind::Noise : x == "outliers" ? Kind::Outliers : Kind::Sparsity);
     } else if (k == "--csv") {
       a.csv = value();
+    } else if (k == "--columns") {
+      a.columns = value();
     } else if (k == "--data") {
       a.data = value();
     } else if (k == "--example") {
@@ -164,6 +167,7 @@ struct Run {
   std::string answer;  // the homology map M, row by row ("1 0 0 1"), to compare runs of two builds
   bool covered = true;  // every class's potential sampled at better than half-turn spacing (every_class_sampled)
   std::string error;
+  std::vector<std::string> column_rows;  // --columns: one CSV row per column of the answer
 };
 
 // The paper's sparsity criterion, "every handle gets a sample", made exact: for each of A's cohomology classes j,
@@ -192,7 +196,8 @@ struct PairData {
   std::unique_ptr<Surface> a, b;
   std::unique_ptr<PreparedPair> prepared;
   Correspondences dense;
-  MatrixXi truth;
+  MatrixXi truth, truth_cohomology;
+  bool dense_determined = false;  // the undegraded map determines its answer (pretzel's does not: Fig. 11)
 };
 
 }  // namespace
@@ -237,7 +242,10 @@ int main(int argc, char** argv) {
     std::unique_ptr<InputMap> map = p.vtpm.empty() ? projection_map(*d.a, *d.b, {})
                                                    : vtpm_map(*d.a, *d.b, in_data(p.vtpm));
     d.dense = *map->correspondences();
-    d.truth = infer_homology_map(*d.a, *d.b, *d.prepared, *map, infer_options).matching.homology_map;
+    const InferResult dense = infer_homology_map(*d.a, *d.b, *d.prepared, *map, infer_options);
+    d.truth = dense.matching.homology_map;
+    d.truth_cohomology = dense.matching.cohomology_map;
+    d.dense_determined = dense.confidence.determined();
   }
   std::printf("setup %.1f s (%zu pairs)\n", seconds_since(t_setup),
               chosen.size());
@@ -293,6 +301,31 @@ int main(int argc, char** argv) {
         for (Index i = 0; i < r.matching.homology_map.rows(); ++i)
           for (Index j = 0; j < r.matching.homology_map.cols(); ++j)
             run.answer.append(run.answer.empty() ? "" : " ").append(std::to_string(r.matching.homology_map(i, j)));
+        if (!args.columns.empty()) {
+          // Per column: the only move of column j alone that keeps M̄ Ω_A M̄ᵀ = Ω_B is m_j + t v_j with
+          // v_j = M̄ Ω_A e_j; t_hat is where the target lies along it, in lattice steps.
+          const MatrixXi& M = r.matching.cohomology_map;
+          const Eigen::MatrixXd V = (M * r.problem.omega_a).cast<double>();
+          const auto has = [](const std::vector<int>& v, Index j) { return std::find(v.begin(), v.end(), int(j)) != v.end(); };
+          for (Index j = 0; j < G.cols(); ++j) {
+            const Eigen::VectorXd c = r.problem.target.col(j), m = M.col(j).cast<double>(), v = V.col(j);
+            const Eigen::VectorXd t = d.truth_cohomology.col(j).cast<double>();
+            const double vv = v.dot(G * v), mm = m.dot(G * m);
+            const double t_hat = v.dot(G * (c - m)) / vv;
+            const Eigen::VectorXd perp = (c - m) - t_hat * v;
+            const Eigen::VectorXd dt = t - m;
+            const double t_true = v.dot(G * dt) / vv;
+            const bool along = (dt - t_true * v).norm() < 1e-9;
+            const ColumnConfidence& cc = r.confidence.columns[size_t(j)];
+            std::ostringstream row;
+            row << j << ',' << (M.col(j) == d.truth_cohomology.col(j)) << ',' << cc.fit << ',' << cc.agreement << ','
+                << to_string(cc.support) << ',' << has(r.matching.uninformative_columns, j) << ','
+                << has(r.matching.runner_up_differing_columns, j) << ',' << vv << ',' << mm << ','
+                << t_hat << ',' << std::sqrt(perp.dot(G * perp) / mm) << ',' << c.dot(G * m) / mm << ','
+                << (along ? t_true : std::nan("")) << ',' << r.confidence.target_spread;
+            run.column_rows.push_back(row.str());
+          }
+        }
         run.smoothness = r.map_stats.smoothness;
         run.inlier_share = r.map_stats.inlier_share;
         run.uninformative = int(r.matching.uninformative_columns.size());
@@ -312,6 +345,7 @@ int main(int argc, char** argv) {
 
   // Tables.
   int wrong_determined = 0, wrong = 0, correct_below = 0, correct_below_determined = 0;
+  int correct_below_dense = 0, correct_below_dense_determined = 0;  // pairs whose undegraded answer is determined
   std::printf("\ncells: correct/seeds (determined/seeds); breaking point = largest level with every seed correct"
               " and every milder level too\n");
   for (size_t i : chosen)
@@ -345,6 +379,10 @@ int main(int argc, char** argv) {
         if (r.pair == i && r.kind == k && r.level < broken && r.correct) {
           ++correct_below;
           correct_below_determined += r.determined;
+          if (data[i].dense_determined) {
+            ++correct_below_dense;
+            correct_below_dense_determined += r.determined;
+          }
         }
       std::sort(secs.begin(), secs.end());
       std::printf("%-26s %-9s break %-6s %5.2f s/run |", pairs[i].name.c_str(), kind_name(k),
@@ -363,6 +401,8 @@ int main(int argc, char** argv) {
   std::printf("\nconfidence: wrong answers reported as determined %d of %d; correct answers below the breaking "
               "point reported as determined %d of %d\n",
               wrong_determined, wrong, correct_below_determined, correct_below);
+  std::printf("            of them on pairs whose undegraded map determines its answer: %d of %d\n",
+              correct_below_dense_determined, correct_below_dense);
   std::printf("sweep %.1f s, %zu runs, %d workers\n", sweep_seconds, runs.size(), args.workers);
   if (!args.csv.empty()) {
     std::ofstream out(args.csv);
@@ -373,6 +413,15 @@ int main(int argc, char** argv) {
           << levels(r.kind, args.quick)[r.level] << ',' << r.seed << ',' << r.correct << ',' << r.determined << ','
           << r.ratio << ',' << r.margin << ',' << r.evidence << ',' << r.spread << ',' << r.min_agreement << ',' << r.max_fit << ',' << r.uninformative << ','
           << r.smoothness << ',' << r.inlier_share << ',' << r.covered << ',' << r.max_angle << ',' << r.max_deviation << ',' << r.seconds << ",\"" << r.error << "\"," << r.answer << '\n';
+  }
+  if (!args.columns.empty()) {
+    std::ofstream out(args.columns);
+    out << "pair,kind,level,seed,correct,determined,evidence,column,column_correct,fit,agreement,support,uninformative,"
+           "runner_up_differs,vv,mm,t_hat,perp_fit,radial,t_true,target_spread\n";
+    for (const Run& r : runs)
+      for (const std::string& row : r.column_rows)
+        out << '"' << pairs[r.pair].name << "\"," << kind_name(r.kind) << ',' << levels(r.kind, args.quick)[r.level]
+            << ',' << r.seed << ',' << r.correct << ',' << r.determined << ',' << r.evidence << ',' << row << '\n';
   }
   return 0;
 }
