@@ -668,6 +668,38 @@ TEST(MatchingInput, RejectsBadOmega) {
   }
 }
 
+TEST(Matching, OneColumnMovesThatKeepTheConstraintAreTwistsAlongMOmegaE) {
+  // docs/confidence.md ("Why 90 %"): with the other columns fixed, M̄ + w e_jᵀ is symplectic iff w is a multiple
+  // of u = M̄ Ω_A e_j, so a lost column's alternatives are m_j + t u and the data alone must pick t. Brute force over
+  // a box of w, on canonical and non-canonical forms, genus 2 and 3.
+  for (const auto& [g, box] : {std::pair{2, 2}, std::pair{3, 1}})
+    for (bool noncanonical : {false, true}) {
+      const auto inst = planted_matching_instance(g, 0.0, 10, noncanonical, 7 + g);
+      const MatrixXi& M = inst.planted;
+      const Eigen::Index n = M.cols();
+      ASSERT_TRUE(is_symplectic(M, inst.problem.omega_a, inst.problem.omega_b));
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const Eigen::VectorXi u = M * inst.problem.omega_a.col(j);
+        int moves = 0;
+        Eigen::VectorXi w = Eigen::VectorXi::Constant(n, -box);
+        for (;;) {
+          MatrixXi moved = M;
+          moved.col(j) += w;
+          const bool parallel = (u * w.transpose() - w * u.transpose()).isZero();
+          EXPECT_EQ(is_symplectic(moved, inst.problem.omega_a, inst.problem.omega_b), parallel)
+              << "g " << g << " column " << j << " w " << w.transpose();
+          moves += parallel && !w.isZero();
+          Eigen::Index i = 0;  // next w in the box
+          while (i < n && w(i) == box) w(i++) = -box;
+          if (i == n) break;
+          ++w(i);
+        }
+        // u is primitive (M̄ and Ω_A are unimodular): the box holds exactly t u for 0 < |t| <= box / max |u_i|.
+        EXPECT_EQ(moves, 2 * (box / u.cwiseAbs().maxCoeff())) << "g " << g << " column " << j;
+      }
+    }
+}
+
 TEST(MatchingInput, ObjectiveAndSymplecticHelpers) {
   const auto inst = planted_matching_instance(2, 0.0, 10, false, 5);
   EXPECT_TRUE(is_symplectic(inst.planted, inst.problem.omega_a, inst.problem.omega_b));
