@@ -8,7 +8,8 @@
 //                         [--samples N] [--workers N] [--csv FILE] [--data DIR] [--smoothness auto|W]
 //                         [--no-consensus] [--modulus-weights] [--no-resample] [--example DIR] [--columns FILE]
 // --columns FILE: one row per run and column of the answer (fit, agreement, support, where the target lies along
-// the column's one constraint-preserving move; docs/confidence.md). --quick: 3 seeds and every other level (for development). Default data: ../shared/data/reference.
+// the column's one constraint-preserving move; docs/confidence.md, bench/confidence_blockers.py reads it).
+// --quick: 3 seeds and every other level (for development). Default data: ../shared/data/reference.
 // The paper's transport: --smoothness 0.001 --no-consensus.
 #include <algorithm>
 #include <atomic>
@@ -306,7 +307,9 @@ int main(int argc, char** argv) {
           // v_j = M̄ Ω_A e_j; t_hat is where the target lies along it, in lattice steps.
           const MatrixXi& M = r.matching.cohomology_map;
           const Eigen::MatrixXd V = (M * r.problem.omega_a).cast<double>();
-          const auto has = [](const std::vector<int>& v, Index j) { return std::find(v.begin(), v.end(), int(j)) != v.end(); };
+          const auto has = [](const std::vector<int>& v, Index j) {
+            return std::find(v.begin(), v.end(), int(j)) != v.end();
+          };
           for (Index j = 0; j < G.cols(); ++j) {
             const Eigen::VectorXd c = r.problem.target.col(j), m = M.col(j).cast<double>(), v = V.col(j);
             const Eigen::VectorXd t = d.truth_cohomology.col(j).cast<double>();
