@@ -1,6 +1,8 @@
 // End-to-end timing of `infer` on every reference pair: per-stage medians over several runs.
-// Usage: bench_pipeline [runs=5] [data_dir=../shared/data/reference] [--paper-transport]   (a Markdown table)
-// --paper-transport: the paper's fixed smoothness (w = 1e-3), no consensus weights, no resampled inferences.
+// Usage: bench_pipeline [runs=5] [data_dir=../shared/data/reference] [--paper-transport] [--no-modulus-weights]
+// (a Markdown table)
+// --paper-transport: the paper's fixed smoothness (w = 1e-3), no consensus weights, no resampled inferences, and
+// Eq. (18) unweighted (no modulus weights).
 // --answers FILE: also writes each pair's answer of the last run (M, chosen smoothness, objective, confidence per
 // column) to FILE, to compare the answers of two builds.
 #include <algorithm>
@@ -31,12 +33,14 @@ using bench::process_cpu_seconds;
 
 int main(int argc, char** argv) {
   std::vector<std::string> positional;
-  bool paper = false;
+  bool paper = false, modulus_weights = InferOptions{}.modulus_weights;
   std::string answers_file;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--paper-transport")
       paper = true;
+    else if (arg == "--modulus-weights" || arg == "--no-modulus-weights")
+      modulus_weights = arg == "--modulus-weights";
     else if (arg == "--answers" && i + 1 < argc)
       answers_file = argv[++i];
     else
@@ -46,10 +50,12 @@ int main(int argc, char** argv) {
   const std::string dir = positional.size() > 1 ? positional[1] : std::string(HOMAP_SHARED_DATA) + "/reference";
   TransportOptions transport;
   InferOptions options;
+  options.modulus_weights = modulus_weights;
   if (paper) {
     transport.automatic_smoothness = false;
     transport.consensus_weights = false;
     options.resample = false;
+    options.modulus_weights = false;
   }
   if (!std::filesystem::exists(dir)) {
     std::cerr << "bench_pipeline: " << dir << " is absent; nothing to measure\n";

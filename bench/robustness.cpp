@@ -6,7 +6,7 @@
 //
 // Usage: bench_robustness [--quick] [--seeds N] [--pairs SUBSTR[,SUBSTR...]] [--kinds noise,outliers,sparsity]
 //                         [--samples N] [--workers N] [--csv FILE] [--data DIR] [--smoothness auto|W]
-//                         [--no-consensus] [--modulus-weights] [--no-resample] [--example DIR]
+//                         [--no-consensus] [--[no-]modulus-weights] [--no-resample] [--example DIR]
 // --quick: 3 seeds and every other level (for development). Default data: ../shared/data/reference.
 // The paper's transport: --smoothness 0.001 --no-consensus.
 #include <algorithm>
@@ -95,7 +95,7 @@ struct Args {
   std::vector<Kind> kinds = {Kind::Noise, Kind::Outliers, Kind::Sparsity};
   std::string csv, data = HOMAP_SHARED_DATA "/reference", example;
   TransportOptions transport;
-  bool resample = true, modulus_weights = false;
+  bool resample = true, modulus_weights = InferOptions{}.modulus_weights;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -140,8 +140,8 @@ Args parse(int argc, char** argv) {
       if (v != "auto") a.transport.smoothness_weight = std::stod(v);
     } else if (k == "--no-resample") {
       a.resample = false;
-    } else if (k == "--modulus-weights") {
-      a.modulus_weights = true;
+    } else if (k == "--modulus-weights" || k == "--no-modulus-weights") {
+      a.modulus_weights = k == "--modulus-weights";
     } else if (k == "--no-consensus") {
       a.transport.consensus_weights = false;
     } else {

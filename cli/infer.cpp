@@ -27,7 +27,7 @@ struct InferArgs {
   std::string objective = "alignment", metric = "edges", orientation = "auto";
   double time_limit = 60;
   std::string smoothness = "auto";
-  bool modulus_weights = false;
+  bool modulus_weights = InferOptions{}.modulus_weights;
   int threads = 0;
 };
 
@@ -211,10 +211,11 @@ const Registration infer_registration{Command{
                      "weight of the harmonic regularizer in transport: auto (default: chosen per point map by "
                      "cross-validation) or a number in (0, 1e6]")
           ->check(auto_or_finite_in(0, limits::kMaxSmoothness));
-      sub.add_flag("--modulus-weights", o->modulus_weights,
+      sub.add_flag("--modulus-weights,!--no-modulus-weights", o->modulus_weights,
                    "point maps: weight Eq. 18's fit by the transported fields' modulus, with an exact part that "
-                   "keeps twists in narrow bands (keeps thin handles under noise; columns where the plain fit "
-                   "answers otherwise are reported ambiguous; docs/robustness.md)");
+                   "keeps twists in narrow bands (default on; keeps thin handles under noise; columns where the "
+                   "plain fit answers otherwise are reported ambiguous; --no-modulus-weights: the paper's plain "
+                   "fit; docs/robustness.md)");
       sub.add_option("--report", o->report, "also write a self-contained interactive HTML report");
       return [o] { return run_infer(*o); };
     }}};

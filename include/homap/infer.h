@@ -108,10 +108,10 @@ struct InferOptions {
   bool resample = true;
   /// Eq. (18) with each edge of B weighted, per column, by the transported field's modulus at its two ends
   /// (|z_p| |z_q|): where noisy or contradicting correspondences cancel out, the decoded phase is noise and should
-  /// not pull the target C toward a class that does not wind there. Off by default: it also discounts a twist
-  /// concentrated where the field winds fast (docs/robustness.md). Point maps only (operator maps transport unit
-  /// modulus); no effect on the integral objective.
-  bool modulus_weights = false;
+  /// not pull the target C toward a class that does not wind there; fitted with an exact part so that a twist
+  /// concentrated in a narrow band keeps its class (docs/robustness.md, section 3). Point maps only (operator maps
+  /// transport unit modulus); no effect on the integral objective. Off: the paper's unweighted fit.
+  bool modulus_weights = true;
   /// Called after each stage with its name and duration in seconds (for progress output).
   std::function<void(const std::string&, double)> on_stage;
 };

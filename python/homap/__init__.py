@@ -483,7 +483,7 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
           project=False, align_landmarks=None, align_scale=None, objective="alignment", metric="edges",
           time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness="auto",
           fmap_transposed=False, softmap_transposed=False, threads=0, orientation="auto", report=None,
-          modulus_weights=False):
+          modulus_weights=True):
     """Infers the homology map A -> B from an input map (the whole method, as ``homap infer``).
 
     A is (VA (n_A, 3), FA (m_A, 3)), B is (VB (n_B, 3), FB (m_B, 3)); both must have the same genus g.
@@ -518,10 +518,10 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
     cross-validation on the correspondences, a number fixes it; ``threads`` solver threads (0: one per core; the
     answer does not depend on it); ``orientation`` "auto" (decided by the data: both constraints Mᵀ Ω_B M = ±Ω_A
     are solved and the better kept, with a warning when they are close), "preserving" or "reversing" (forced;
-    a warning when the data favour the other), docs/orientation.md. ``modulus_weights`` (point maps, as
-    ``--modulus-weights``): weight the fit of Eq. (18) by the transported fields' modulus, with an exact part so that a
-    twist in a narrow band is kept; keeps thin handles under heavy noise; columns where the plain fit answers
-    otherwise are reported ambiguous (docs/robustness.md).
+    a warning when the data favour the other), docs/orientation.md. ``modulus_weights`` (point maps; default True,
+    as ``homap infer``; False as ``--no-modulus-weights``): weight the fit of Eq. (18) by the transported fields'
+    modulus, with an exact part so that a twist in a narrow band is kept; keeps thin handles under heavy noise;
+    columns where the plain fit answers otherwise are reported ambiguous (docs/robustness.md).
 
     ``report``: a path: also write the interactive HTML report there, as ``homap infer --report`` (the result,
     the correspondences, the potentials on A and transported onto B, the image cycles on B); docs/report.md.

@@ -73,9 +73,10 @@ def test_modulus_weights_keep_the_concentrated_twist(example):
     # keeps the twist (docs/robustness.md, section 3).
     truth = example["cli"]["homology_map"]
     samples = homap.degrade(*mesh_args(example), vtpm=example["vtpm"], noise=0.04, seed=2)
-    plain = homap.infer(*mesh_args(example), samples=samples)
-    weighted = homap.infer(*mesh_args(example), samples=samples, modulus_weights=True)
+    plain = homap.infer(*mesh_args(example), samples=samples, modulus_weights=False)
+    weighted = homap.infer(*mesh_args(example), samples=samples)  # the default
     assert plain.settings["modulus_weights"] is False and weighted.settings["modulus_weights"] is True
+    assert homap.infer(*mesh_args(example), samples=samples, modulus_weights=True).homology_map.tolist() == truth
     assert plain.homology_map.tolist() == truth
     assert weighted.homology_map.tolist() == truth
     # Same answer, so each reported fit is at least the plain one's (the larger of the weighted and plain fits).

@@ -39,7 +39,7 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
       const MatchingProblem problem =
           infer_detail::matching_problem(prepared, b, decode_forms(b, z), options.objective, options.metric,
                                          r.orientation.orientation, nullptr, nullptr,
-                                         options.modulus_weights ? &z : nullptr);
+                                         r.modulus_weights ? &z : nullptr);
       const MatrixXi answer = solve_symplectic_matching(problem, quick).cohomology_map;
       for (Index j = 0; j < n; ++j) {
         agree[size_t(j)] += answer.col(j) == m.cohomology_map.col(j);
@@ -61,7 +61,7 @@ AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepare
   // Modulus weights discount low-modulus regions, which can hold a concentrated twist's evidence: where the plain
   // fit answers otherwise, the map does not decide between them (docs/robustness.md).
   std::vector<int> weight_dependent;
-  if (options.modulus_weights && options.objective == Objective::Alignment && map.correspondences()) {
+  if (r.modulus_weights) {
     const MatchingProblem unweighted = infer_detail::matching_problem(
         prepared, b, r.transported_forms, options.objective, options.metric, r.orientation.orientation);
     const MatrixXi plain = solve_symplectic_matching(unweighted, quick).cohomology_map;

@@ -128,7 +128,10 @@ InferResult infer_homology_map(const Surface& /*a*/, const Surface& b, const Pre
   r.genus = prepared.genus;
   r.objective = options.objective;
   r.metric = options.metric;
-  r.modulus_weights = options.modulus_weights;
+  // Point maps' transported moduli carry the fit's confidence; operator maps transport unit moduli, and the
+  // integral objective has no per-edge fit to weight.
+  r.modulus_weights =
+      options.modulus_weights && options.objective == Objective::Alignment && map.correspondences() != nullptr;
   const auto t_start = Clock::now();
   r.basis_a = prepared.basis_a;
   r.basis_b = prepared.basis_b;
@@ -169,7 +172,7 @@ InferResult infer_homology_map(const Surface& /*a*/, const Surface& b, const Pre
   infer_detail::OrientedSolve solved = infer_detail::solve_oriented(
       infer_detail::matching_problem(prepared, b, r.transported_forms, options.objective, options.metric,
                                      Orientation::Preserving, &r.residual_constant, nullptr,
-                                     options.modulus_weights ? &r.potentials_b : nullptr),
+                                     r.modulus_weights ? &r.potentials_b : nullptr),
       options.matching, options.orientation);
   r.problem = std::move(solved.problem);
   r.matching = std::move(solved.matching);

@@ -66,6 +66,25 @@ TEST_F(InferCli, TwistChangesTheResult) {
   EXPECT_NE(matrix(dir_), matrix(plain));
 }
 
+TEST_F(InferCli, ModulusWeightsAreTheDefaultWithAnOptOut) {
+  const auto run = [&](const std::string& flag) {
+    const fs::path out = dir_ / "mw.json";
+    const CommandResult r = run_cli("infer " + in("A.obj") + " " + in("B.obj") + " --vtpm " + in("twist.vtpm") +
+                                        " -q " + flag + " -o " + out.string(),
+                                    dir_);
+    EXPECT_EQ(r.exit_code, 0) << flag << ": " << r.err;
+    std::ifstream file(out);
+    return nlohmann::json::parse(file);
+  };
+  const nlohmann::json by_default = run(""), on = run("--modulus-weights"), off = run("--no-modulus-weights");
+  EXPECT_EQ(by_default["settings"]["modulus_weights"], true);
+  EXPECT_EQ(on["settings"]["modulus_weights"], true);
+  EXPECT_EQ(off["settings"]["modulus_weights"], false);
+  EXPECT_EQ(by_default["unconstrained_cohomology_map"], on["unconstrained_cohomology_map"]);
+  EXPECT_NE(by_default["unconstrained_cohomology_map"], off["unconstrained_cohomology_map"]);
+  EXPECT_EQ(by_default["homology_map"], off["homology_map"]);  // the clean map's answer either way
+}
+
 TEST_F(InferCli, BadUsageAndInputExitWithTwoAndWriteNothing) {
   const fs::path out = dir_ / "never.json";
   const std::string meshes = in("A.obj") + " " + in("B.obj") + " ";

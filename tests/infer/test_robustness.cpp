@@ -217,6 +217,38 @@ TEST(Robustness, ModulusWeightsWithUnitModuliGiveThePlainHodgeFit) {
   EXPECT_GT((fitted_target(prepared, t, z, &varying, FormMetric::Hodge) - plain).norm(), 1e-3);
 }
 
+TEST(Robustness, ModulusWeightsApplyToPointMapsWithTheAlignmentObjectiveOnly) {
+  // On by default, and recorded as used: operator maps transport unit moduli (nothing to weight), the integral
+  // objective has no per-edge fit. Those get the plain fit exactly, whatever the option says.
+  const Surface t = test::grid_torus(24, 10);
+  const PreparedPair prepared = prepare_pair(t, t);
+  InferOptions on, off;
+  off.modulus_weights = false;
+  ASSERT_TRUE(on.modulus_weights);
+  const Eigen::MatrixXd phi = laplacian_eigenbasis(t, 12);
+  const auto fmap = make_functional_map(t, t, Eigen::MatrixXd::Identity(12, 12), phi, phi);
+  const InferResult f_on = infer_homology_map(t, t, prepared, *fmap, on);
+  EXPECT_FALSE(f_on.modulus_weights);
+  EXPECT_EQ(f_on.problem.target, infer_homology_map(t, t, prepared, *fmap, off).problem.target);
+  // A point map that is not an isometry (vertex v to v + 1 along the short way on every other ring), so that
+  // the decoded forms have an exact part the weighted fit takes up: on moves C, off is the plain fit.
+  Correspondences pairs;
+  for (Index v = 0; v < t.num_vertices(); ++v) {
+    pairs.on_a.push_back(vertex_point(t, v));
+    pairs.on_b.push_back(vertex_point(t, (v / 10) % 2 ? v - v % 10 + (v % 10 + 1) % 10 : v));
+  }
+  const auto points = make_correspondence_map(t, t, pairs, "v2v");
+  const InferResult p_on = infer_homology_map(t, t, prepared, *points, on);
+  const InferResult p_off = infer_homology_map(t, t, prepared, *points, off);
+  EXPECT_TRUE(p_on.modulus_weights);
+  EXPECT_FALSE(p_off.modulus_weights);
+  EXPECT_EQ(p_on.matching.homology_map, p_off.matching.homology_map);
+  EXPECT_GT((p_on.problem.target - p_off.problem.target).norm(), 1e-9);
+  InferOptions integral = on;
+  integral.objective = Objective::Integral;
+  EXPECT_FALSE(infer_homology_map(t, t, prepared, *points, integral).modulus_weights);
+}
+
 TEST(Robustness, ModulusWeightsKeepATwistInANarrowLowModulusBand) {
   // homap example's failure of the former harmonic-only weighting (docs/robustness.md): every field gains one
   // extra turn around the long way within a band of 3 of 48 rings, where noise would lower the transported
@@ -273,7 +305,8 @@ TEST(Robustness, ModulusWeightsKeepKomainusHandlesUnderNoise) {
   const auto dense = projection_map(a, b, {});
   const MatrixXi truth = infer_homology_map(a, b, prepared, *dense).matching.homology_map;
   InferOptions weighted, plain;
-  weighted.modulus_weights = true;
+  plain.modulus_weights = false;
+  ASSERT_TRUE(weighted.modulus_weights);  // the default
   DegradeOptions noise;
   noise.noise = 0.24;
   noise.seed = 1;
