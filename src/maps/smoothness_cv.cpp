@@ -1,4 +1,5 @@
 // Automatic smoothness for point maps: k-fold cross-validation over kSmoothnessGrid.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iterator>
@@ -14,6 +15,7 @@ namespace homap::maps_detail {
 namespace {
 
 constexpr int kFolds = 3;
+constexpr double kIteratedTie = 1e-8;
 
 // Fold of correspondence i: a fixed pseudo-random assignment (SplitMix64 of the index), so the choice is
 // reproducible and does not depend on the order in which a file lists nearby samples.
@@ -48,8 +50,11 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
     if (agreement[size_t(g)].size()) return;
     Eigen::VectorXd a = Eigen::VectorXd::Zero(n);
     for (int f = 0; f < kFolds; ++f) {
-      fold_fits[size_t(g)].push_back(fits.refit(train[size_t(f)], weights, kSmoothnessGrid[g], data));
-      const Eigen::MatrixXcd predicted = P_b * fold_fits[size_t(g)].back();
+      Eigen::MatrixXcd fold_fit = fits.refit(train[size_t(f)], weights, kSmoothnessGrid[g], data);
+      const Eigen::MatrixXcd predicted = P_b * fold_fit;
+      // Large dense fits keep their last solution per fold themselves (WeightedFit::iterative()): only the
+      // chosen weight's are asked for again, instead of holding every grid point's.
+      if (!fits.iterative()) fold_fits[size_t(g)].push_back(std::move(fold_fit));
       for (Index i = 0; i < n; ++i) {
         if (fold_of(i) != f) continue;
         for (Index j = 0; j < Index(data.cols()); ++j) {
@@ -74,21 +79,28 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
     const double var = (weights.array().square() * (d.array() - mean).square()).sum() / std::max(total * total, 1e-300);
     return std::pair{mean, std::sqrt(var)};
   };
-  // The held-out score is unimodal in log w in practice: start in the middle of the grid and climb.
-  int best = kGrid / 2;
+  // The held-out score is unimodal in log w in practice: start in the middle of the grid and climb. Large dense
+  // fits (WeightedFit::iterative()) start at the least smoothing instead, where their iterations are fewest
+  // (the systems' condition grows with w) and where such maps' choice usually is.
+  int best = fits.iterative() ? 0 : kGrid / 2;
+  // Iterated fits are exact to about their tolerance, so score differences below kIteratedTie are ties there (a
+  // clean map's scores differ by 1e-12 between neighbouring w; the factorized fits break such ties reproducibly).
+  const double tie = fits.iterative() ? kIteratedTie : 0.0;
   for (int step : {-1, +1})
-    while (best + step >= 0 && best + step < kGrid && score_of(best + step) > score_of(best)) best += step;
+    while (best + step >= 0 && best + step < kGrid && score_of(best + step) > score_of(best) + tie) best += step;
   // Then the least smoothing the held-out data cannot reject (one standard error of the paired gain): with few
   // or clean correspondences the scores are flat, and interpolating keeps the windings that smoothing can wash
   // out; with noisy ones the gain of smoothing is many standard errors and stays.
   while (best > 0) {
     const auto [gain, error] = gain_and_error(best, best - 1);
-    if (gain > error) break;
+    if (gain > std::max(error, tie)) break;
     --best;
   }
   choice.weight = kSmoothnessGrid[best];
   choice.score = score_of(best);
   choice.fold_fits = std::move(fold_fits[size_t(best)]);
+  if (fits.iterative())
+    for (int f = 0; f < kFolds; ++f) choice.fold_fits.push_back(fits.refit(train[size_t(f)], weights, choice.weight, data));
   for (const Eigen::VectorXd& a : agreement) choice.evaluated += a.size() > 0;
   return choice;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The weighted least-squares fits behind point-map transport (private to the maps stage).
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -13,6 +14,7 @@ struct FitCounters {
   int factorizations = 0;  ///< numeric factorizations (the first one includes the symbolic analysis)
   int iterations = 0;      ///< conjugate-gradient iterations of refit(), in all
   int fallbacks = 0;       ///< refits whose iterations did not converge and that were factorized instead
+  int dense_iterations = 0;  ///< conjugate-gradient iterations of the large dense fits (chunks of columns, in all)
 };
 
 /// min Σ_i c_i |(P_b z)_i − d_i|² + w zᴴ S z for any non-negative weights c and any w > 0, one column of d per
@@ -23,7 +25,10 @@ class WeightedFit {
  public:
   /// `many_systems`: several systems will be factorized (cross-validation), so a costlier symbolic analysis
   /// that makes each numeric factorization cheaper pays off (PositiveDefiniteSolver::Reuse::Many).
-  WeightedFit(SparseMatrix P_b, SparseMatrix unit_smoothness, bool many_systems = true);
+  /// `iterative_from`: from this many vertices of B, when every vertex of B carries a sample (a dense map), fits
+  /// are solved by Jacobi-preconditioned conjugate gradients instead of factorized (see iterative()).
+  WeightedFit(SparseMatrix P_b, SparseMatrix unit_smoothness, bool many_systems = true,
+              Index iterative_from = kIterativeFrom);
   /// Unnormalized fields on B (|V_B| x d.cols()). The system must be positive definite (some c_i > 0).
   Eigen::MatrixXcd fit(const Eigen::VectorXd& c, double w, const Eigen::MatrixXcd& d) const;
   /// The same fit, for weights c that differ from `base` (also positive definite) in few samples (a
@@ -39,13 +44,33 @@ class WeightedFit {
   /// about 70–120 of them; docs/transport.md, "Cost").
   static bool refits_iteratively(Index changed, Index fields) { return (changed + 2) * 2 * fields <= kRefitSolveBudget; }
   const SparseMatrix& evaluation() const { return P_b_; }
+  /// Large dense maps: the factor of these systems (two-ring stencil) grows like |V_B|^1.5 in time and faster
+  /// than |V_B| in memory, while with a sample at every vertex the data term keeps them well conditioned, so
+  /// conjugate gradients with the diagonal as preconditioner converge in a number of iterations that does not
+  /// grow with |V_B| (docs/transport.md, "Cost"). Then fit() and refit() iterate to a relative residual of
+  /// kIterativeTolerance per column, each started from the last solution for the same weights c (another w,
+  /// cross-validation's next grid point) or else the last solution of any c, and return the last solution
+  /// exactly when asked again for the same c and w; a fit that does not converge within kIterationLimit is
+  /// factorized instead (counted in fallbacks).
+  bool iterative() const { return iterative_; }
   const FitCounters& counters() const { return counters_; }
 
   static constexpr Index kRefitSolveBudget = 64;
   static constexpr double kRefitTolerance = 1e-12;
+  static constexpr Index kIterativeFrom = 50000;
+  static constexpr double kIterativeTolerance = 1e-8;
+  static constexpr int kIterationLimit = 500;
 
  private:
   void factor(const Eigen::VectorXd& c, double w) const;
+  SparseMatrix assemble(const Eigen::VectorXd& c, double w) const;
+  // The iterative fit of iterative(); false when it did not converge.
+  bool iterate(const Eigen::VectorXd& c, double w, const Eigen::MatrixXcd& d, Eigen::MatrixXcd& z) const;
+  // Jacobi-preconditioned conjugate gradients on W real columns at once, from x; false when not converged.
+  template <int W>
+  bool conjugate_gradients(const SparseMatrix& K, const Eigen::VectorXd& inverse_diagonal, const Eigen::MatrixXd& b,
+                           Eigen::MatrixXd& x) const;
+  Eigen::MatrixXcd dense_fit(const Eigen::VectorXd& c, double w, const Eigen::MatrixXcd& d) const;
   // (w S + P_bᵀ diag(c) P_b) x for real columns x, without assembling the matrix.
   Eigen::MatrixXd apply(const Eigen::VectorXd& c, double w, const Eigen::MatrixXd& x) const;
 
@@ -59,6 +84,15 @@ class WeightedFit {
   mutable Eigen::VectorXd factored_c_;
   mutable double factored_w_ = 0;
   mutable FitCounters counters_;
+  bool iterative_ = false;
+  // iterative(): the last solution per weights c (the folds and the full map), most recent last.
+  struct Solution {
+    Eigen::VectorXd c;
+    double w = 0;
+    std::uint64_t d_hash = 0;  // of the data d it fits
+    Eigen::MatrixXcd z;
+  };
+  mutable std::vector<Solution> solutions_;
 };
 
 }  // namespace homap::maps_detail

@@ -120,3 +120,56 @@ TEST(WeightedFit, AFoldWithoutChangesIsBasesFit) {
   EXPECT_LT(relative_difference(fits.refit(base, base, 0.1, d), fits.fit(base, 0.1, d)), 1e-12);
   EXPECT_EQ(fits.counters().factorizations, 1);
 }
+
+namespace {
+
+// A dense map's evaluation: a sample at every vertex (as a face corner) and `extra` random ones.
+SparseMatrix dense_evaluation(const Surface& s, int extra, unsigned seed) {
+  const SparseMatrix random = random_evaluation(s, extra, seed);
+  std::vector<Eigen::Triplet<double>> t;
+  for (Index v = 0; v < s.num_vertices(); ++v) t.emplace_back(v, v, 1.0);
+  for (Index j = 0; j < Index(random.outerSize()); ++j)
+    for (SparseMatrix::InnerIterator it(random, j); it; ++it)
+      t.emplace_back(s.num_vertices() + it.row(), it.col(), it.value());
+  SparseMatrix P(s.num_vertices() + extra, s.num_vertices());
+  P.setFromTriplets(t.begin(), t.end());
+  return P;
+}
+
+}  // namespace
+
+TEST(WeightedFit, LargeDenseFitsIterateToTheNormalEquationsSolution) {
+  const Surface s = test::grid_torus(24, 12);
+  const SparseMatrix S = maps_detail::smoothness_term(s, 1.0);
+  const SparseMatrix P = dense_evaluation(s, 100, 7);
+  const Eigen::MatrixXcd d = random_values(P.rows(), 5, 8);  // 10 real columns: two chunks
+  const WeightedFit fits(P, S, true, /*iterative_from=*/s.num_vertices());
+  ASSERT_TRUE(fits.iterative());
+  Eigen::VectorXd base = Eigen::VectorXd::LinSpaced(P.rows(), 0.01, 1.0);
+  // The cross-validation's order: per weight, the three folds; then the full map.
+  for (double w : {1.0, 0.1, 1e-3, 100.0}) {
+    for (const Eigen::VectorXd& c : maps_detail::fold_weights(base))
+      EXPECT_LT(relative_difference(fits.refit(c, base, w, d), reference_fit(P, S, c, w, d)), 1e-6) << "w = " << w;
+    EXPECT_LT(relative_difference(fits.fit(base, w, d), reference_fit(P, S, base, w, d)), 1e-6) << "w = " << w;
+  }
+  EXPECT_EQ(fits.counters().factorizations, 0);
+  EXPECT_EQ(fits.counters().fallbacks, 0);
+  EXPECT_GT(fits.counters().dense_iterations, 0);
+  // Asked again for the same system and data: the stored solution, no iterations.
+  const int iterations = fits.counters().dense_iterations;
+  const Eigen::MatrixXcd again = fits.fit(base, 100.0, d);
+  EXPECT_EQ(fits.counters().dense_iterations, iterations);
+  // Other data with the same system is solved anew.
+  const Eigen::MatrixXcd other = random_values(P.rows(), 5, 9);
+  EXPECT_LT(relative_difference(fits.fit(base, 100.0, other), reference_fit(P, S, base, 100.0, other)), 1e-6);
+  EXPECT_GT(fits.counters().dense_iterations, iterations);
+}
+
+TEST(WeightedFit, SmallOrSparseMapsAreFactorized) {
+  const Surface s = test::grid_torus(16, 8);
+  const SparseMatrix S = maps_detail::smoothness_term(s, 1.0);
+  EXPECT_FALSE(WeightedFit(dense_evaluation(s, 10, 1), S).iterative());  // below kIterativeFrom
+  // A vertex without a sample: the fits there are set by the smoothness alone, badly conditioned for CG.
+  EXPECT_FALSE(WeightedFit(random_evaluation(s, int(s.num_vertices()) / 2, 2), S, true, 0).iterative());
+  EXPECT_TRUE(WeightedFit(dense_evaluation(s, 10, 1), S, true, 0).iterative());
+}
