@@ -42,6 +42,7 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
   SmoothnessChoice choice;
   if (n < kFolds) return choice;
   const std::vector<Eigen::VectorXd> train = fold_weights(weights);
+  const bool iterated = fits.iterative(Index(data.cols()));
   // Per correspondence: the mean cosine between its held-out prediction and its value (1 = perfect).
   std::vector<Eigen::VectorXd> agreement(kGrid);
   std::vector<std::vector<Eigen::MatrixXcd>> fold_fits(kGrid);
@@ -54,7 +55,7 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
       const Eigen::MatrixXcd predicted = P_b * fold_fit;
       // Large dense fits keep their last solution per fold themselves (WeightedFit::iterative()): only the
       // chosen weight's are asked for again, instead of holding every grid point's.
-      if (!fits.iterative()) fold_fits[size_t(g)].push_back(std::move(fold_fit));
+      if (!iterated) fold_fits[size_t(g)].push_back(std::move(fold_fit));
       for (Index i = 0; i < n; ++i) {
         if (fold_of(i) != f) continue;
         for (Index j = 0; j < Index(data.cols()); ++j) {
@@ -82,10 +83,10 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
   // The held-out score is unimodal in log w in practice: start in the middle of the grid and climb. Large dense
   // fits (WeightedFit::iterative()) start at the least smoothing instead, where their iterations are fewest
   // (the systems' condition grows with w) and where such maps' choice usually is.
-  int best = fits.iterative() ? 0 : kGrid / 2;
+  int best = iterated ? 0 : kGrid / 2;
   // Iterated fits are exact to about their tolerance, so score differences below kIteratedTie are ties there (a
   // clean map's scores differ by 1e-12 between neighbouring w; the factorized fits break such ties reproducibly).
-  const double tie = fits.iterative() ? kIteratedTie : 0.0;
+  const double tie = iterated ? kIteratedTie : 0.0;
   for (int step : {-1, +1})
     while (best + step >= 0 && best + step < kGrid && score_of(best + step) > score_of(best) + tie) best += step;
   // Then the least smoothing the held-out data cannot reject (one standard error of the paired gain): with few
@@ -99,7 +100,7 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
   choice.weight = kSmoothnessGrid[best];
   choice.score = score_of(best);
   choice.fold_fits = std::move(fold_fits[size_t(best)]);
-  if (fits.iterative())
+  if (iterated)
     for (int f = 0; f < kFolds; ++f) choice.fold_fits.push_back(fits.refit(train[size_t(f)], weights, choice.weight, data));
   for (const Eigen::VectorXd& a : agreement) choice.evaluated += a.size() > 0;
   return choice;

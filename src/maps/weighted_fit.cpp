@@ -46,7 +46,7 @@ std::uint64_t fit_hash(const Eigen::MatrixXcd& d) {
 }  // namespace
 
 WeightedFit::WeightedFit(SparseMatrix P_b, SparseMatrix unit_smoothness, bool many_systems, Index iterative_from)
-    : P_b_(std::move(P_b)), P_bt_(P_b_.transpose()), S_(std::move(unit_smoothness)), many_systems_(many_systems) {
+    : P_b_(std::move(P_b)), P_bt_(P_b_.transpose()), S_(std::move(unit_smoothness)), many_systems_(many_systems), iterative_from_(iterative_from) {
   S_.makeCompressed();
   P_bt_.makeCompressed();
   P_b_.makeCompressed();
@@ -102,14 +102,14 @@ Eigen::MatrixXd WeightedFit::apply(const Eigen::VectorXd& c, double w, const Eig
 }
 
 Eigen::MatrixXcd WeightedFit::fit(const Eigen::VectorXd& c, double w, const Eigen::MatrixXcd& d) const {
-  if (iterative_) return dense_fit(c, w, d);
+  if (iterative(Index(d.cols()))) return dense_fit(c, w, d);
   factor(c, w);
   return solve_complex(*solver_, P_bt_ * (c.asDiagonal() * d));
 }
 
 Eigen::MatrixXcd WeightedFit::refit(const Eigen::VectorXd& c, const Eigen::VectorXd& base, double w,
                                     const Eigen::MatrixXcd& d) const {
-  if (iterative_ || c.size() != base.size()) return fit(c, w, d);
+  if (iterative(Index(d.cols())) || c.size() != base.size()) return fit(c, w, d);
   const Index changed = Index((c.array() != base.array()).count());
   if (!refits_iteratively(changed, Index(d.cols()))) return fit(c, w, d);
   // Block conjugate gradients: one recurrence per real column, one preconditioner solve for all of them per

@@ -1,6 +1,7 @@
 #pragma once
 // The weighted least-squares fits behind point-map transport (private to the maps stage).
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -47,12 +48,17 @@ class WeightedFit {
   /// Large dense maps: the factor of these systems (two-ring stencil) grows like |V_B|^1.5 in time and faster
   /// than |V_B| in memory, while with a sample at every vertex the data term keeps them well conditioned, so
   /// conjugate gradients with the diagonal as preconditioner converge in a number of iterations that does not
-  /// grow with |V_B| (docs/transport.md, "Cost"). Then fit() and refit() iterate to a relative residual of
+  /// grow with |V_B| (docs/transport.md, "Cost"). Then fit() and refit() of d iterate (when iterative(d.cols())) to a relative residual of
   /// kIterativeTolerance per column, each started from the last solution for the same weights c (another w,
   /// cross-validation's next grid point) or else the last solution of any c, and return the last solution
   /// exactly when asked again for the same c and w; a fit that does not converge within kIterationLimit is
   /// factorized instead (counted in fallbacks).
-  bool iterative() const { return iterative_; }
+  /// Iterations cost in proportion to the fields, a factorization serves all of them: iterated only while the
+  /// 2 · fields real columns are at most kIteratedColumns · sqrt(|V_B| / iterative_from) (32 columns, genus 8, at
+  /// 100k vertices; 101, genus 25, at 1M).
+  bool iterative(Index fields) const {
+    return iterative_ && double(2 * fields) <= kIteratedColumns * std::sqrt(double(S_.rows()) / double(iterative_from_));
+  }
   const FitCounters& counters() const { return counters_; }
 
   static constexpr Index kRefitSolveBudget = 64;
@@ -60,6 +66,7 @@ class WeightedFit {
   static constexpr Index kIterativeFrom = 50000;
   static constexpr double kIterativeTolerance = 1e-8;
   static constexpr int kIterationLimit = 500;
+  static constexpr double kIteratedColumns = 22.6;
 
  private:
   void factor(const Eigen::VectorXd& c, double w) const;
@@ -85,6 +92,7 @@ class WeightedFit {
   mutable double factored_w_ = 0;
   mutable FitCounters counters_;
   bool iterative_ = false;
+  Index iterative_from_ = kIterativeFrom;
   // iterative(): the last solution per weights c (the folds and the full map), most recent last.
   struct Solution {
     Eigen::VectorXd c;

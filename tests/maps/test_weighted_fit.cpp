@@ -144,7 +144,7 @@ TEST(WeightedFit, LargeDenseFitsIterateToTheNormalEquationsSolution) {
   const SparseMatrix P = dense_evaluation(s, 100, 7);
   const Eigen::MatrixXcd d = random_values(P.rows(), 5, 8);  // 10 real columns: two chunks
   const WeightedFit fits(P, S, true, /*iterative_from=*/s.num_vertices());
-  ASSERT_TRUE(fits.iterative());
+  ASSERT_TRUE(fits.iterative(Index(d.cols())));
   Eigen::VectorXd base = Eigen::VectorXd::LinSpaced(P.rows(), 0.01, 1.0);
   // The cross-validation's order: per weight, the three folds; then the full map.
   for (double w : {1.0, 0.1, 1e-3, 100.0}) {
@@ -168,8 +168,12 @@ TEST(WeightedFit, LargeDenseFitsIterateToTheNormalEquationsSolution) {
 TEST(WeightedFit, SmallOrSparseMapsAreFactorized) {
   const Surface s = test::grid_torus(16, 8);
   const SparseMatrix S = maps_detail::smoothness_term(s, 1.0);
-  EXPECT_FALSE(WeightedFit(dense_evaluation(s, 10, 1), S).iterative());  // below kIterativeFrom
+  EXPECT_FALSE(WeightedFit(dense_evaluation(s, 10, 1), S).iterative(2));  // below kIterativeFrom
   // A vertex without a sample: the fits there are set by the smoothness alone, badly conditioned for CG.
-  EXPECT_FALSE(WeightedFit(random_evaluation(s, int(s.num_vertices()) / 2, 2), S, true, 0).iterative());
-  EXPECT_TRUE(WeightedFit(dense_evaluation(s, 10, 1), S, true, 0).iterative());
+  EXPECT_FALSE(WeightedFit(random_evaluation(s, int(s.num_vertices()) / 2, 2), S, true, 0).iterative(2));
+  EXPECT_TRUE(WeightedFit(dense_evaluation(s, 10, 1), S, true, 0).iterative(2));
+  // Many fields on a mesh just above the size: the factorization serves them all more cheaply.
+  const WeightedFit at_size(dense_evaluation(s, 10, 1), S, true, s.num_vertices());
+  EXPECT_TRUE(at_size.iterative(11));
+  EXPECT_FALSE(at_size.iterative(12));
 }
