@@ -1,7 +1,7 @@
 // Scaling of the pipeline in the number of vertices and the genus (issue 19's table; BENCHMARKS.md "Scaling").
 // Plain program:
 //   bench_scaling [--sizes 10000,30000,100000,300000,1000000] [--genera 1,4,8,16] [--family ring-chain|plate]
-//                 [--paper-transport] [--reference] [--csv FILE]
+//                 [--paper-transport] [--no-modulus-weights] [--reference] [--csv FILE]
 // Each cell: a generated surface A (generate_surface, the given target vertex count and genus), B = a smooth
 // non-rigid deformation of A with the same connectivity, and the dense vertex-to-point map A -> B that sends
 // each vertex to itself (the true M: A's basis loops read in B's basis, which differs: the bases are geometric). One infer_homology_map with default options (or the paper's
@@ -142,7 +142,7 @@ ReferenceComparison compare_with_reference(const Surface& a, const Surface& b, c
   return r;
 }
 
-Cell run_cell(int genus, Index target, SurfaceFamily family, bool paper_transport,
+Cell run_cell(int genus, Index target, SurfaceFamily family, bool paper_transport, bool modulus_weights,
               std::optional<ReferenceComparison>* reference) {
   GenerateOptions g;
   g.genus = genus;
@@ -172,6 +172,7 @@ Cell run_cell(int genus, Index target, SurfaceFamily family, bool paper_transpor
   cell.cpu["map"] = process_cpu_seconds() - cpu;
   cpu = process_cpu_seconds();
   InferOptions options;
+  options.modulus_weights = modulus_weights && !paper_transport;
   options.on_stage = [&](const std::string& stage, double) {
     const double now = process_cpu_seconds();
     cell.cpu[stage] += now - cpu;
@@ -215,7 +216,7 @@ double fitted_exponent(const std::vector<double>& x, const std::vector<double>& 
 int main(int argc, char** argv) {
   std::vector<long> sizes = {10000, 30000, 100000, 300000, 1000000}, genera = {1, 4, 8, 16};
   SurfaceFamily family = SurfaceFamily::RingChain;
-  bool paper_transport = false, reference = false;
+  bool paper_transport = false, reference = false, modulus_weights = true;
   std::string csv_path;
   for (int i = 1; i < argc; ++i) {
     const bool value = i + 1 < argc;
@@ -229,12 +230,13 @@ int main(int argc, char** argv) {
       }
       family = f == "plate" ? SurfaceFamily::PerforatedPlate : SurfaceFamily::RingChain;
     } else if (!std::strcmp(argv[i], "--paper-transport")) paper_transport = true;
+    else if (!std::strcmp(argv[i], "--no-modulus-weights")) modulus_weights = false;
     else if (!std::strcmp(argv[i], "--reference")) reference = true;
     else if (!std::strcmp(argv[i], "--csv") && value) csv_path = argv[++i];
     else {
       std::fprintf(stderr,
                    "usage: bench_scaling [--sizes N,N,...] [--genera G,G,...] [--family ring-chain|plate] "
-                   "[--paper-transport] [--reference] [--csv FILE]\n");
+                   "[--paper-transport] [--no-modulus-weights] [--reference] [--csv FILE]\n");
       return 2;
     }
   }
@@ -260,7 +262,7 @@ int main(int argc, char** argv) {
   for (long g : genera)
     for (long n : sizes) {
       std::optional<ReferenceComparison> comparison;
-      const Cell c = run_cell(int(g), Index(n), family, paper_transport, reference ? &comparison : nullptr);
+      const Cell c = run_cell(int(g), Index(n), family, paper_transport, modulus_weights, reference ? &comparison : nullptr);
       if (comparison) comparisons.emplace_back(c, *comparison);
       std::printf("| %d | %ld |", c.genus, long(c.vertices));
       for (const std::string& s : kStages) std::printf(" %.3f / %.3f |", c.wall.at(s), c.cpu.at(s));

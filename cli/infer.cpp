@@ -27,7 +27,7 @@ struct InferArgs {
   std::string objective = "alignment", metric = "edges", orientation = "auto";
   double time_limit = 60;
   std::string smoothness = "auto";
-  bool modulus_weights = InferOptions{}.modulus_weights;
+  bool modulus_weights = false, no_modulus_weights = false;  // neither: the default (on up to a size of B)
   int threads = 0;
 };
 
@@ -74,7 +74,8 @@ int run_infer(const InferArgs& o) {
   options.objective = parse_objective(o.objective);
   options.metric = parse_form_metric(o.metric);
   options.orientation = parse_orientation_mode(o.orientation);
-  options.modulus_weights = o.modulus_weights;
+  if (o.modulus_weights) options.modulus_weights_max_size = 0;  // asked for: at any size
+  if (o.no_modulus_weights) options.modulus_weights = false;
   options.matching.time_limit = o.time_limit;
   options.matching.threads = o.threads;
   double last_progress = 0;
@@ -99,6 +100,10 @@ int run_infer(const InferArgs& o) {
   log(2, fmt::format("[map]       {:.3f} s  (reading and factorizing)", t_map));
 
   InferResult r = infer_homology_map(a, b, *map, options);
+  if (options.modulus_weights && !r.modulus_weights && map->correspondences() != nullptr &&
+      options.objective == Objective::Alignment)
+    log(1, fmt::format("note:       modulus weights off: 2g x B's vertices = {} > {}; --modulus-weights applies them",
+                       2 * r.genus * b.num_vertices(), options.modulus_weights_max_size));
   r.timings.load = t_load + t_map;
   r.timings.transport += t_map;
   r.timings.total = since(t_start);
@@ -211,11 +216,15 @@ const Registration infer_registration{Command{
                      "weight of the harmonic regularizer in transport: auto (default: chosen per point map by "
                      "cross-validation) or a number in (0, 1e6]")
           ->check(auto_or_finite_in(0, limits::kMaxSmoothness));
-      sub.add_flag("--modulus-weights,!--no-modulus-weights", o->modulus_weights,
-                   "point maps: weight Eq. 18's fit by the transported fields' modulus, with an exact part that "
-                   "keeps twists in narrow bands (default on; keeps thin handles under noise; columns where the "
-                   "plain fit answers otherwise are reported ambiguous; --no-modulus-weights: the paper's plain "
-                   "fit; docs/robustness.md)");
+      auto* weights = sub.add_flag(
+          "--modulus-weights", o->modulus_weights,
+          "point maps: weight Eq. 18's fit by the transported fields' modulus, with an exact part that keeps "
+          "twists in narrow bands (keeps thin handles under noise; columns where the plain fit answers otherwise "
+          "are reported ambiguous; docs/robustness.md). Default: on while 2g times B's vertices is at most " +
+              std::to_string(InferOptions{}.modulus_weights_max_size) +
+              " (the fit factorizes 4 * 2g Laplacians of B); this flag: at any size");
+      sub.add_flag("--no-modulus-weights", o->no_modulus_weights, "the paper's plain fit of Eq. 18")
+          ->excludes(weights);
       sub.add_option("--report", o->report, "also write a self-contained interactive HTML report");
       return [o] { return run_infer(*o); };
     }}};

@@ -112,6 +112,11 @@ struct InferOptions {
   /// concentrated in a narrow band keeps its class (docs/robustness.md, section 3). Point maps only (operator maps
   /// transport unit modulus); no effect on the integral objective. Off: the paper's unweighted fit.
   bool modulus_weights = true;
+  /// The weighted fit factorizes a |V_B| x |V_B| weighted graph Laplacian per column, for the answer and for each
+  /// resample (4 · 2g factorizations; a generated genus-8 B of 30k vertices: 19 s CPU with it, 5 s without,
+  /// BENCHMARKS.md "Scaling"). So by default it is applied only while 2g · |V_B| is at most this (every reference
+  /// pair is; komainu: 4 · 31k); 0: no limit.
+  Index modulus_weights_max_size = 200000;
   /// Called after each stage with its name and duration in seconds (for progress output).
   std::function<void(const std::string&, double)> on_stage;
 };

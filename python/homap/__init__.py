@@ -503,7 +503,7 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
           project=False, align_landmarks=None, align_scale=None, objective="alignment", metric="edges",
           time_limit=60, root_a=None, root_b=None, loops_a=None, loops_b=None, smoothness="auto",
           fmap_transposed=False, softmap_transposed=False, threads=0, orientation="auto", report=None,
-          modulus_weights=True):
+          modulus_weights=None):
     """Infers the homology map A -> B from an input map (the whole method, as ``homap infer``).
 
     A is (VA (n_A, 3), FA (m_A, 3)), B is (VB (n_B, 3), FB (m_B, 3)); both must have the same genus g.
@@ -538,10 +538,12 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
     cross-validation on the correspondences, a number fixes it; ``threads`` solver threads (0: one per core; the
     answer does not depend on it); ``orientation`` "auto" (decided by the data: both constraints Mᵀ Ω_B M = ±Ω_A
     are solved and the better kept, with a warning when they are close), "preserving" or "reversing" (forced;
-    a warning when the data favour the other), docs/orientation.md. ``modulus_weights`` (point maps; default True,
-    as ``homap infer``; False as ``--no-modulus-weights``): weight the fit of Eq. (18) by the transported fields'
-    modulus, with an exact part so that a twist in a narrow band is kept; keeps thin handles under heavy noise;
-    columns where the plain fit answers otherwise are reported ambiguous (docs/robustness.md).
+    a warning when the data favour the other), docs/orientation.md. ``modulus_weights`` (point maps): weight the fit
+    of Eq. (18) by the transported fields' modulus, with an exact part so that a twist in a narrow band is kept;
+    keeps thin handles under heavy noise; columns where the plain fit answers otherwise are reported ambiguous
+    (docs/robustness.md). None (default, as ``homap infer``): on while 2g times B's vertex count is at most 200,000
+    (the fit factorizes 4 · 2g Laplacians of B); True: on at any size (``--modulus-weights``); False: the paper's plain fit
+    (``--no-modulus-weights``). ``result.settings["modulus_weights"]`` says whether they were applied.
 
     ``report``: a path: also write the interactive HTML report there, as ``homap infer --report`` (the result,
     the correspondences, the potentials on A and transported onto B, the image cycles on B); docs/report.md.
@@ -568,8 +570,9 @@ def infer(VA, FA, VB, FB, *, vtpm=None, v2v=None, p2p_21=None, landmarks=None, s
     time_limit = _v.real(time_limit, "time_limit", 0)
     smoothness = _smoothness(smoothness)
     threads = _v.integer(threads, "threads", 0, _homap.MAX_THREADS + 1)
-    if not isinstance(modulus_weights, (bool, _np.bool_)):
-        raise ValueError(f"modulus_weights: expected True or False, got {modulus_weights!r}")
+    if modulus_weights is not None and not isinstance(modulus_weights, (bool, _np.bool_)):
+        raise ValueError(f"modulus_weights: expected None, True or False, got {modulus_weights!r}")
+    modulus_weights = None if modulus_weights is None else bool(modulus_weights)
     if report is not None:
         report = _v.path(report, "report")
         inputs = [x for value in (vtpm, v2v, p2p_21, landmarks, samples, fmap, softmap, align_landmarks)

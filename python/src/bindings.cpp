@@ -403,7 +403,8 @@ PYBIND11_MODULE(_homap, m) {
       [](const Surface& a, const Surface& b, const InputMap& map, Index root_a, Index root_b,
          std::optional<VertexLoops> loops_a, std::optional<VertexLoops> loops_b, const std::string& objective,
          const std::string& metric, const std::string& orientation, double time_limit, int threads,
-         double load_seconds, double map_seconds, std::optional<std::string> report, bool modulus_weights) {
+         double load_seconds, double map_seconds, std::optional<std::string> report,
+         std::optional<bool> modulus_weights) {
         const auto t0 = std::chrono::steady_clock::now();
         InferOptions options;
         options.basis_a.root = root_a;
@@ -415,7 +416,10 @@ PYBIND11_MODULE(_homap, m) {
         options.orientation = parse_orientation_mode(orientation);
         options.matching.time_limit = time_limit;
         options.matching.threads = threads;
-        options.modulus_weights = modulus_weights;
+        if (modulus_weights) {  // given: on at any size, or off; None: the default (on up to a size of B)
+          options.modulus_weights = *modulus_weights;
+          options.modulus_weights_max_size = 0;
+        }
         InferResult r = infer_homology_map(a, b, map, options);
         // Same bookkeeping as `homap infer`: map construction counts as loading and as transport.
         r.timings.load = load_seconds + map_seconds;

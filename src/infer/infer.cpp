@@ -131,7 +131,8 @@ InferResult infer_homology_map(const Surface& /*a*/, const Surface& b, const Pre
   // Point maps' transported moduli carry the fit's confidence; operator maps transport unit moduli, and the
   // integral objective has no per-edge fit to weight.
   r.modulus_weights =
-      options.modulus_weights && options.objective == Objective::Alignment && map.correspondences() != nullptr;
+      options.modulus_weights && options.objective == Objective::Alignment && map.correspondences() != nullptr &&
+      (options.modulus_weights_max_size <= 0 || 2 * r.genus * b.num_vertices() <= options.modulus_weights_max_size);
   const auto t_start = Clock::now();
   r.basis_a = prepared.basis_a;
   r.basis_b = prepared.basis_b;

@@ -83,6 +83,12 @@ TEST_F(InferCli, ModulusWeightsAreTheDefaultWithAnOptOut) {
   EXPECT_EQ(by_default["unconstrained_cohomology_map"], on["unconstrained_cohomology_map"]);
   EXPECT_NE(by_default["unconstrained_cohomology_map"], off["unconstrained_cohomology_map"]);
   EXPECT_EQ(by_default["homology_map"], off["homology_map"]);  // the clean map's answer either way
+  const CommandResult both = run_cli("infer " + in("A.obj") + " " + in("B.obj") + " --vtpm " + in("twist.vtpm") +
+                                         " --modulus-weights --no-modulus-weights -o " + (dir_ / "both.json").string(),
+                                     dir_);
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("excludes"), std::string::npos) << both.err;
+  EXPECT_FALSE(fs::exists(dir_ / "both.json"));
 }
 
 TEST_F(InferCli, BadUsageAndInputExitWithTwoAndWriteNothing) {

@@ -247,6 +247,16 @@ TEST(Robustness, ModulusWeightsApplyToPointMapsWithTheAlignmentObjectiveOnly) {
   InferOptions integral = on;
   integral.objective = Objective::Integral;
   EXPECT_FALSE(infer_homology_map(t, t, prepared, *points, integral).modulus_weights);
+  // Above the size limit the default is the plain fit, exactly; a limit of 0 (no limit) applies the weights.
+  InferOptions small_limit = on;
+  small_limit.modulus_weights_max_size = 2 * t.num_vertices() - 1;  // genus 1: 2g |V_B| = 2 |V_B|
+  const InferResult p_limited = infer_homology_map(t, t, prepared, *points, small_limit);
+  EXPECT_FALSE(p_limited.modulus_weights);
+  EXPECT_EQ(p_limited.problem.target, p_off.problem.target);
+  small_limit.modulus_weights_max_size = 2 * t.num_vertices();
+  EXPECT_TRUE(infer_homology_map(t, t, prepared, *points, small_limit).modulus_weights);
+  small_limit.modulus_weights_max_size = 0;
+  EXPECT_EQ(infer_homology_map(t, t, prepared, *points, small_limit).problem.target, p_on.problem.target);
 }
 
 TEST(Robustness, ModulusWeightsKeepATwistInANarrowLowModulusBand) {
