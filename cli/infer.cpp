@@ -100,8 +100,7 @@ int run_infer(const InferArgs& o) {
   log(2, fmt::format("[map]       {:.3f} s  (reading and factorizing)", t_map));
 
   InferResult r = infer_homology_map(a, b, *map, options);
-  if (options.modulus_weights && !r.modulus_weights && map->correspondences() != nullptr &&
-      options.objective == Objective::Alignment)
+  if (modulus_weights_act(*map, options) && !r.modulus_weights)
     log(1, fmt::format("note:       modulus weights off: 2g x B's vertices = {} > {}; --modulus-weights applies them",
                        2 * r.genus * b.num_vertices(), options.modulus_weights_max_size));
   r.timings.load = t_load + t_map;

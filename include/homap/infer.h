@@ -113,9 +113,9 @@ struct InferOptions {
   /// transport unit modulus); no effect on the integral objective. Off: the paper's unweighted fit.
   bool modulus_weights = true;
   /// The weighted fit factorizes a |V_B| x |V_B| weighted graph Laplacian per column, for the answer and for each
-  /// resample (4 · 2g factorizations; a generated genus-8 B of 30k vertices: 19 s CPU with it, 5 s without,
-  /// BENCHMARKS.md "Scaling"). So by default it is applied only while 2g · |V_B| is at most this (every reference
-  /// pair is; komainu: 4 · 31k); 0: no limit.
+  /// resample (4 · 2g factorizations; their cost: docs/robustness.md section 3, BENCHMARKS.md "Scaling"). So by
+  /// default it is applied only while 2g · |V_B| is at most this (every reference pair is; komainu: 4 · 31k);
+  /// 0: no limit.
   Index modulus_weights_max_size = 200000;
   /// Called after each stage with its name and duration in seconds (for progress output).
   std::function<void(const std::string&, double)> on_stage;
@@ -169,6 +169,10 @@ InferResult infer_homology_map(const Surface& a, const Surface& b, const InputMa
 /// The same from prepared surfaces (options.basis_*, loops_* were used by prepare_pair and are ignored here).
 InferResult infer_homology_map(const Surface& a, const Surface& b, const PreparedPair& prepared,
                                const InputMap& map, const InferOptions& options = {});
+
+/// Whether the modulus weights act on this map under these options, the size rule aside (InferOptions::
+/// modulus_weights on, a point map, the alignment objective); InferResult::modulus_weights adds the size rule.
+bool modulus_weights_act(const InputMap& map, const InferOptions& options);
 
 /// The confidence of an inference (called by infer_homology_map; exposed for tests and benchmarks).
 AnswerConfidence assess_confidence(const Surface& b, const PreparedPair& prepared, const InputMap& map,

@@ -111,6 +111,12 @@ PreparedPair prepare_pair(const Surface& a, const Surface& b, const InferOptions
   return p;
 }
 
+bool modulus_weights_act(const InputMap& map, const InferOptions& options) {
+  // Point maps' transported moduli carry the fit's confidence; operator maps transport unit moduli, and the
+  // integral objective has no per-edge fit to weight.
+  return options.modulus_weights && options.objective == Objective::Alignment && map.correspondences() != nullptr;
+}
+
 InferResult infer_homology_map(const Surface& a, const Surface& b, const InputMap& map, const InferOptions& options) {
   const auto t_start = Clock::now();
   const PreparedPair prepared = prepare_pair(a, b, options);
@@ -128,10 +134,8 @@ InferResult infer_homology_map(const Surface& /*a*/, const Surface& b, const Pre
   r.genus = prepared.genus;
   r.objective = options.objective;
   r.metric = options.metric;
-  // Point maps' transported moduli carry the fit's confidence; operator maps transport unit moduli, and the
-  // integral objective has no per-edge fit to weight.
   r.modulus_weights =
-      options.modulus_weights && options.objective == Objective::Alignment && map.correspondences() != nullptr &&
+      modulus_weights_act(map, options) &&
       (options.modulus_weights_max_size <= 0 || 2 * r.genus * b.num_vertices() <= options.modulus_weights_max_size);
   const auto t_start = Clock::now();
   r.basis_a = prepared.basis_a;

@@ -101,7 +101,8 @@ SmoothnessChoice cross_validated_smoothness(const WeightedFit& fits, const Eigen
   choice.score = score_of(best);
   choice.fold_fits = std::move(fold_fits[size_t(best)]);
   if (iterated)
-    for (int f = 0; f < kFolds; ++f) choice.fold_fits.push_back(fits.refit(train[size_t(f)], weights, choice.weight, data));
+    for (int f = 0; f < kFolds; ++f)
+      choice.fold_fits.push_back(fits.refit(train[size_t(f)], weights, choice.weight, data));
   for (const Eigen::VectorXd& a : agreement) choice.evaluated += a.size() > 0;
   return choice;
 }

@@ -46,7 +46,11 @@ std::uint64_t fit_hash(const Eigen::MatrixXcd& d) {
 }  // namespace
 
 WeightedFit::WeightedFit(SparseMatrix P_b, SparseMatrix unit_smoothness, bool many_systems, Index iterative_from)
-    : P_b_(std::move(P_b)), P_bt_(P_b_.transpose()), S_(std::move(unit_smoothness)), many_systems_(many_systems), iterative_from_(iterative_from) {
+    : P_b_(std::move(P_b)),
+      P_bt_(P_b_.transpose()),
+      S_(std::move(unit_smoothness)),
+      many_systems_(many_systems),
+      iterative_from_(iterative_from) {
   S_.makeCompressed();
   P_bt_.makeCompressed();
   P_b_.makeCompressed();
@@ -181,8 +185,8 @@ bool WeightedFit::iterate(const Eigen::VectorXd& c, double w, const Eigen::Matri
   if (!inverse_diagonal.allFinite() || !(inverse_diagonal.array() > 0).all()) return false;
   const Eigen::MatrixXcd rhs = P_bt_ * (c.asDiagonal() * d);
   const Index k = Index(d.cols());
-  // Chunks of real columns (real and imaginary parts of the fields), 2, 4 or 8 wide (16 was 2x slower): one pass over K serves the
-  // chunk, and the work blocks stay small.
+  // Chunks of real columns (real and imaginary parts of the fields), 2, 4 or 8 wide (wider lost, docs/transport.md
+  // "Cost"): one pass over K serves the chunk, and the work blocks stay small.
   for (Index first = 0; first < 2 * k;) {
     const Index left = 2 * k - first;
     const Index m = left <= 2 ? 2 : left <= 4 ? 4 : 8;
